@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from harness.diagnose.check import kinematic_consistency
-from harness.diagnose.reconstruct import reconstruct_angles
+from harness.diagnose.reconstruct import model_gravity_mps2, reconstruct_angles
 from harness.diagnose.replay import replay
 from harness.fly import fly
 from harness.record import read_record
@@ -26,8 +26,9 @@ def truth(repo_root):
     return run_script(repo_root / SCRIPT, repo_root, seed=21, end_time_s=30.0, rate_hz=120.0).data
 
 
-def test_reconstruction_cuts_the_air_data_noise(nominal_record, truth):
-    alpha, beta = reconstruct_angles(nominal_record, 40.0)
+def test_reconstruction_cuts_the_air_data_noise(repo_root, nominal_record, truth):
+    gravity = model_gravity_mps2(StaticModel("eftv", repo_root), nominal_record["alt_m"])
+    alpha, beta = reconstruct_angles(nominal_record, 40.0, gravity)
     t = nominal_record["time_s"] - 1.0 / 120.0  # samples describe the state one frame before their stamp
     true_alpha = np.interp(t, truth["time_s"], truth["alpha_rad"])
     inner = slice(80, -80)  # 2 s from each end: the forward-backward filters' edge transients

@@ -6,7 +6,7 @@ import pandas as pd
 from harness.diagnose.coefficients import (COEFFICIENTS, STATE_COLUMNS, MassProperties, ModelEvaluator,
                                            measured_coefficients, reference_geometry)
 from harness.diagnose.hypotheses import Evidence
-from harness.diagnose.reconstruct import reconstruct_angles
+from harness.diagnose.reconstruct import model_gravity_mps2, reconstruct_angles
 from harness.diagnose.signals import derivative, noise_std, smooth
 from harness.ident.terms import TermLibrary
 
@@ -34,7 +34,7 @@ def library_inputs(data, states, controls, rate_hz, span_m, chord_m):
     return frame
 
 
-def build_evidence(data, rate_hz, model, controls, inputs=None):
+def build_evidence(data, rate_hz, model, controls, inputs=None, g_mps2=None):
     """Equation-error evidence of a record.
 
     Parameters
@@ -48,6 +48,8 @@ def build_evidence(data, rate_hz, model, controls, inputs=None):
         Surfaces (manifest control names with a ``<name>_rad`` column): the hypotheses' controls.
     inputs : dict, optional
         Every control the model is evaluated with, ``{name: record column}`` (surfaces and throttles).
+    g_mps2 : float or ndarray, optional
+        Gravitational acceleration [m/s^2] per sample (default: the model's, at the record's altitudes).
 
     Returns
     -------
@@ -59,7 +61,9 @@ def build_evidence(data, rate_hz, model, controls, inputs=None):
     area, span, chord = reference_geometry(model)
     # errors in the regressors bias least squares: the angles come from the flight-path reconstruction
     data = data.copy()
-    data["alpha_rad"], data["beta_rad"] = reconstruct_angles(data, rate_hz)
+    if g_mps2 is None:
+        g_mps2 = model_gravity_mps2(model, data["alt_m"])
+    data["alpha_rad"], data["beta_rad"] = reconstruct_angles(data, rate_hz, g_mps2)
     # The model is evaluated at the raw measured states; everything that enters the regression, on
     # both sides, then passes the same Savitzky-Golay filter, so that filtering cannot masquerade as
     # a model error (consistent filtering of output and regressors).
@@ -77,7 +81,6 @@ def build_evidence(data, rate_hz, model, controls, inputs=None):
     other = nominal[["CX_other", "CY_other", "CZ_other"]].to_numpy()
     measured = measured_coefficients(data, rate_hz, mass, (area, span, chord), smooth(qbar, rate_hz), other=other)
     residual = (measured[list(COEFFICIENTS)] - nominal[list(COEFFICIENTS)]).to_numpy()
-    # noise level of each residual: the white part (third differences) of the unsmoothed residual
     # noise level of each residual: the white part (third differences) of the unfiltered residual,
     # carried through the filter's noise gain
     raw = measured_coefficients(data, rate_hz, mass, (area, span, chord), qbar, filter_inputs=False,

@@ -33,6 +33,7 @@ from harness.diagnose.evidence import build_evidence
 from harness.diagnose.explain import cause_block, residual_location, short_summary, why_rejected
 from harness.diagnose.extend import Extension, write_variant
 from harness.diagnose.hypotheses import Hypothesis, compare, fit
+from harness.diagnose.reconstruct import model_gravity_mps2
 from harness.diagnose.replay import CHANNELS, column_of, initial_states
 from harness.diagnose.signals import noise_std
 from harness.diagnose.simulate import VariantReplay, replay_floor
@@ -253,7 +254,10 @@ def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2
     log(f"record {measured}: {len(estimation)} samples at {rate:g} Hz for estimation, {len(valid)} for validation")
 
     consistency = kinematic_consistency(estimation, rate)
-    states_est, states_val = initial_states(estimation, rate), initial_states(valid, rate)
+    model = StaticModel(aircraft, root)
+    # the flight-path reconstruction uses the model's planet (Mars: 3.70 m/s2 at 8 km)
+    g_est, g_val = model_gravity_mps2(model, estimation["alt_m"]), model_gravity_mps2(model, valid["alt_m"])
+    states_est, states_val = initial_states(estimation, rate, g_est), initial_states(valid, rate, g_val)
     nominal_cause = type("Nominal", (), {"kind": "aero", "key": "aero", "params": [], "detail": {}})()
     sim_est = _simulator(root, vehicle, nominal_cause, estimation, rate, controls, channels, states_est)
     nominal_est = sim_est.nominal()
@@ -279,8 +283,7 @@ def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2
     }
     diagnosis = Diagnosis(report, estimation, valid, {"estimation_nominal": nominal_est})
 
-    model = StaticModel(aircraft, root)
-    evidence, table = build_evidence(estimation, rate, model, controls, inputs)
+    evidence, table = build_evidence(estimation, rate, model, controls, inputs, g_est)
     diagnosis.evidence_table = table
     comparison = compare(evidence, controls)
     for h in comparison.ranked:

@@ -23,9 +23,31 @@ import numpy as np
 from scipy.integrate import cumulative_trapezoid
 from scipy.signal import butter, sosfiltfilt
 
-from harness.units import STANDARD_GRAVITY_MPS2
+from harness import units
 
 CROSSOVER_HZ = 0.1
+GRAVITY_POINTS = 5  # altitudes at which the model's gravity is read over a record's altitude span
+
+
+def model_gravity_mps2(model, altitude_m):
+    """The model's gravitational acceleration [m/s^2] at each altitude of a record.
+
+    The planet is the model's (inverse-square on Mars, WGS84 with J2 on Earth): JSBSim is asked at
+    :data:`GRAVITY_POINTS` altitudes across the span and the result interpolated.
+
+    Parameters
+    ----------
+    model : harness.static.StaticModel
+    altitude_m : array_like
+        Altitudes [m] above the planet's reference radius.
+    """
+    altitude_m = np.asarray(altitude_m, dtype=float)
+    points = np.linspace(np.min(altitude_m), np.max(altitude_m), GRAVITY_POINTS)
+    gravity = []
+    for h in points:
+        model.set_state(altitude_m=float(h), speed_mps=100.0)
+        gravity.append(model.read("accelerations/gravity-ft_sec2") * units.FT_TO_M)
+    return np.interp(altitude_m, points, gravity) if np.ptp(points) > 0 else np.full(altitude_m.shape, gravity[0])
 
 
 def _low_pass(values, rate_hz, cutoff_hz):
@@ -38,7 +60,7 @@ def _complementary(measured, rate, rate_hz):
     return integral + _low_pass(measured - integral, rate_hz, CROSSOVER_HZ)
 
 
-def reconstruct_angles(data, rate_hz, g_mps2=STANDARD_GRAVITY_MPS2):
+def reconstruct_angles(data, rate_hz, g_mps2):
     """Reconstructed alpha and beta [rad] of a flight record.
 
     Parameters
@@ -46,6 +68,8 @@ def reconstruct_angles(data, rate_hz, g_mps2=STANDARD_GRAVITY_MPS2):
     data : pandas.DataFrame
         Record with alpha_rad, beta_rad, vt_mps, p/q/r_radps, phi/theta_rad, ax/ay/az_mps2.
     rate_hz : float
+    g_mps2 : float or ndarray
+        Gravitational acceleration [m/s^2] (per sample; :func:`model_gravity_mps2` gives the model's).
 
     Returns
     -------

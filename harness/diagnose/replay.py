@@ -18,7 +18,7 @@ import pandas as pd
 from scipy.signal import butter, savgol_filter, sosfiltfilt
 
 from harness import units
-from harness.diagnose.reconstruct import reconstruct_angles
+from harness.diagnose.reconstruct import model_gravity_mps2, reconstruct_angles
 from harness.errors import SimulationError
 
 SEGMENT_S = 5.0
@@ -68,14 +68,17 @@ def _position_filter(values, rate_hz):
     return sosfiltfilt(sos, values)
 
 
-def initial_states(data, rate_hz):
+def initial_states(data, rate_hz, g_mps2):
     """The measured state at every sample, for segment starts.
+
+    ``g_mps2`` is the gravitational acceleration [m/s^2] (scalar or per sample) of the
+    flight-path reconstruction.
 
     Angles come from the flight-path reconstruction; the other states from a local cubic fit
     (Savitzky-Golay) over :data:`INITIAL_WINDOW` samples, which removes most of the noise without the
     lag or the edge effects of a whole-record filter.
     """
-    alpha, beta = reconstruct_angles(data, rate_hz)
+    alpha, beta = reconstruct_angles(data, rate_hz, g_mps2)
     window = min(INITIAL_WINDOW, len(data) - (1 - len(data) % 2))
     frame = pd.DataFrame({c: savgol_filter(data[c].to_numpy(float), window, 3) for c in
                           ("alt_m", "vt_mps", "theta_rad", "phi_rad", "psi_rad", "p_radps", "q_radps", "r_radps")})
@@ -105,7 +108,7 @@ def replay(model, data, rate_hz, controls, properties=None, channels=CHANNELS, s
         segment's initial state is then ``(measured - bias) / scale``.
     segment_s : float
     states : pandas.DataFrame, optional
-        Precomputed :func:`initial_states`.
+        Precomputed :func:`initial_states` (default: computed with the model's gravity).
 
     Returns
     -------
@@ -121,7 +124,8 @@ def replay(model, data, rate_hz, controls, properties=None, channels=CHANNELS, s
     manager = fdm.get_property_manager()
     columns = [c for c in channels if c in data.columns and c in TRUTH]
     reads = [([manager.get_node(p, False) for p in TRUTH[c][0]], TRUTH[c][1]) for c in columns]
-    states = initial_states(data, rate_hz) if states is None else states
+    if states is None:
+        states = initial_states(data, rate_hz, model_gravity_mps2(model, data["alt_m"]))
     time = data["time_s"].to_numpy(float)
     # the measured positions pass a zero-phase low-pass above the actuators' bandwidth: their noise would
     # otherwise drive the model (a near-neutral roll mode integrates it) and raise the replay's floor
