@@ -24,6 +24,9 @@
     <property value="7931">systems/sensors/unit-noise/ay_mps2/randomseed</property>
     <property value="7932">systems/sensors/unit-noise/az_mps2/randomseed</property>
     <property value="1">systems/sensors/noise-gain</property>
+    <!-- pitch, roll and yaw rates by second-order Adams-Bashforth, as the body velocities (JSBSim's
+         default rectangular Euler puts the rates half a frame behind the moments that drive them) -->
+    <property value="3">simulation/integrator/rate/rotational</property>
     <property value="1">fcs/actuator-bypass</property>
     <property value="0.2065000047">fcs/elevator-cmd-norm</property>
     <property value="0.0897938279">fcs/throttle-cmd-norm</property>

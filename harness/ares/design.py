@@ -27,6 +27,7 @@ from harness.trim import trim
 
 SAMPLE_TIME_S = c.SAMPLE_TIME_S
 SIM_RATE_HZ = 100.0            # scripts: 2 frames per FCS sample
+ROTATIONAL_RATE_INTEGRATOR = 3  # JSBSim's Adams-Bashforth 2 (also in the manifest's [settings.static])
 SPEEDS_MPS = (c.ENDURANCE_SPEED_MPS, c.TRIM_SPEED_MPS)
 THRUST_LAG_RADPS = c.THRUST_POLE_RADPS
 # Reference model: both references pass a critically damped second-order filter at the
@@ -470,6 +471,9 @@ def script_xml(name, point, seed=1):
     <property value="{seed}">simulation/randomseed</property>
 {seeds}
     <property value="{noise}">systems/sensors/noise-gain</property>
+    <!-- pitch, roll and yaw rates by second-order Adams-Bashforth, as the body velocities (JSBSim's
+         default rectangular Euler puts the rates half a frame behind the moments that drive them) -->
+    <property value="{ROTATIONAL_RATE_INTEGRATOR}">simulation/integrator/rate/rotational</property>
     <property value="1">fcs/actuator-bypass</property>
     <property value="{point.controls["elevator"] / math.radians(20.0):.10f}">fcs/elevator-cmd-norm</property>
     <property value="{point.controls["throttle"]:.10f}">fcs/throttle-cmd-norm</property>

@@ -35,7 +35,7 @@ from harness.diagnose.extend import Extension, write_variant
 from harness.diagnose.hypotheses import Hypothesis, compare, fit
 from harness.diagnose.reconstruct import model_gravity_mps2
 from harness.diagnose.replay import CHANNELS, column_of, initial_states
-from harness.diagnose.signals import noise_std
+from harness.diagnose.noise import channel_noise, documented_noise
 from harness.diagnose.simulate import VariantReplay, replay_floor
 from harness.errors import InputError
 from harness.ident.metrics import theil_u
@@ -113,10 +113,12 @@ def _channel_stats(measured, replayed, channels, floor):
     return out
 
 
-def _floor(simulator, data, channels, seed):
-    noise = {c: noise_std(data[c]) for c in data.columns if c != "time_s"}
-    spread = replay_floor(simulator, np.zeros(len(simulator.names)), np.random.default_rng(seed), noise)
-    sensor = np.array([noise[c] for c in channels])
+def _floor(simulator, data, channels, seed, documented, g_mps2):
+    """Replay floor per channel: the sensor noise and the replay's spread under fresh noise, combined."""
+    level = channel_noise(data, documented)
+    noise = {c: (level[c], documented.get(c, (0.0, 0.0))[1]) for c in level}
+    spread = replay_floor(simulator, np.zeros(len(simulator.names)), np.random.default_rng(seed), noise, g_mps2)
+    sensor = np.array([level[c] for c in channels])
     return np.sqrt(sensor**2 + spread**2)
 
 
@@ -258,10 +260,11 @@ def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2
     # the flight-path reconstruction uses the model's planet (Mars: 3.70 m/s2 at 8 km)
     g_est, g_val = model_gravity_mps2(model, estimation["alt_m"]), model_gravity_mps2(model, valid["alt_m"])
     states_est, states_val = initial_states(estimation, rate, g_est), initial_states(valid, rate, g_val)
+    documented = documented_noise(model, estimation.columns)
     nominal_cause = type("Nominal", (), {"kind": "aero", "key": "aero", "params": [], "detail": {}})()
     sim_est = _simulator(root, vehicle, nominal_cause, estimation, rate, controls, channels, states_est)
     nominal_est = sim_est.nominal()
-    floor_est = _floor(sim_est, estimation, channels, seed)
+    floor_est = _floor(sim_est, estimation, channels, seed, documented, g_est)
     stats_est = _channel_stats(estimation, nominal_est, channels, floor_est)
     significant = any(s["ratio"] > SIGNIFICANT_RATIO for s in stats_est.values())
     log("mismatch: " + ", ".join(f"{c} {s['ratio']:.1f}" for c, s in stats_est.items()) + " (residual / floor)")
@@ -394,8 +397,8 @@ def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2
     sim_val = _simulator(root, vehicle, mechanism, valid, rate, controls, channels, states_val)
     before = sim_val.nominal()
     after = sim_val(np.array([values[p] for p in mechanism.params]))
-    floor_val = _floor(sim_val, valid, channels, seed + 1)
-    sensor_noise = {c: noise_std(valid[c]) for c in channels}
+    floor_val = _floor(sim_val, valid, channels, seed + 1, documented, g_val)
+    sensor_noise = channel_noise(valid[channels + ['time_s']], documented)
     channels_gain = {}
     for j, c in enumerate(channels):
         m = valid[c].to_numpy()

@@ -12,10 +12,14 @@ import tempfile
 import numpy as np
 
 from harness.diagnose.extend import Extension, write_variant
-from harness.diagnose.replay import replay
+from harness.diagnose.noise import fresh_noise
+from harness.diagnose.replay import initial_states, replay
 from harness.static import StaticModel
 
 _SCRATCH = {}
+# record columns the segments' initial states are computed from (with the flight-path reconstruction)
+STATE_SOURCES = ("alt_m", "vt_mps", "alpha_rad", "beta_rad", "theta_rad", "phi_rad", "psi_rad", "p_radps",
+                 "q_radps", "r_radps", "ax_mps2", "ay_mps2", "az_mps2")
 
 
 class VariantReplay:
@@ -95,23 +99,38 @@ class VariantReplay:
         return result.outputs[self.channels].to_numpy(dtype=float)
 
 
-def replay_floor(simulator, theta, rng, noise):
+def replay_floor(simulator, theta, rng, noise, g_mps2):
     """The replay's own uncertainty: RMS change when inputs and initial states get fresh noise.
 
-    The measured surface positions and initial states carry noise that the replay propagates
-    (open-loop, a near-neutral roll mode amplifies it); a second replay with independent noise of
-    the measured levels added shows how much. Returns the RMS per channel.
+    The measured surface positions and the channels the segments' initial states come from carry
+    noise that the replay propagates (open loop, a near-neutral roll mode amplifies it); a second
+    replay from the record plus independent noise of the same kind shows how much. The initial
+    states are recomputed from the perturbed record exactly as for the first replay.
+
+    Parameters
+    ----------
+    simulator : VariantReplay
+    theta : ndarray
+    rng : numpy.random.Generator
+    noise : dict
+        ``{column: (sigma, tau_s)}``: level [SI] and correlation time [s] (0: white) of each column.
+    g_mps2 : float or ndarray
+        Gravity of the flight-path reconstruction [m/s^2].
+
+    Returns
+    -------
+    ndarray
+        RMS per channel.
     """
     base = simulator(theta)
     data = simulator.data.copy()
-    for column in [c for c in data.columns if c.endswith(("_rad", "_norm")) and c.split("_")[0] in simulator.controls]:
-        data[column] = data[column] + rng.normal(0.0, noise[column], len(data))
-    states = simulator.states.copy()
-    for column in ("theta_rad", "phi_rad", "p_radps", "q_radps", "r_radps", "alpha_rad", "beta_rad"):
-        if column in states.columns and column in noise:
-            states[column] = states[column] + rng.normal(0.0, 0.5 * noise[column], len(states))
+    inputs = [c for c in data.columns if c.endswith(("_rad", "_norm")) and c.split("_")[0] in simulator.controls]
+    for column in inputs + [c for c in STATE_SOURCES if c in data.columns]:
+        if column in noise:
+            sigma, tau_s = noise[column]
+            data[column] = data[column] + fresh_noise(len(data), sigma, tau_s, simulator.rate_hz, rng)
     other = VariantReplay.__new__(VariantReplay)
     other.__dict__.update(simulator.__dict__)
-    other.data, other.states = data, states
+    other.data, other.states = data, initial_states(data, simulator.rate_hz, g_mps2)
     perturbed = other(theta)
     return np.sqrt(np.mean((perturbed - base) ** 2, axis=0))
