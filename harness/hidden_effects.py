@@ -32,6 +32,16 @@ FAMILY = {
     "cg_shift": ([(-0.06, -0.025), (0.025, 0.06)], "m", "CG displacement along x, aft positive"),
     "alpha_sensor_bias": ([(-0.8 * DEG, -0.3 * DEG), (0.3 * DEG, 0.8 * DEG)], "rad", "bias of the alpha sensor"),
 }
+# ARES (aircraft/ares): the same kinds sized on its own derivatives (Cmq -19.97 per q-hat, Cm_alpha -0.737/rad;
+# harness/ares/constants.py), 15-40 % and 10-25 % of them. The elevator delay is sized so that the truth's LQI
+# (50 Hz) stays stable; the scripts fly at 100 Hz, so a delay is a whole number of 0.01 s frames.
+ARES_FAMILY = {
+    **FAMILY,
+    "pitch_damping": ([(-8.0, -3.0)], "1/rad of q-hat", "increment of Cm per q-hat (q c / 2V)"),
+    "cm_alpha": ([(-0.18, -0.08), (0.08, 0.18)], "1/rad", "increment of Cm per rad of alpha"),
+    "control_delay": ([(0.02, 0.04)], "s", "pure delay between the measured elevator and its aerodynamic effect"),
+}
+FAMILIES = {"eftv": FAMILY, "ares": ARES_FAMILY}
 FOREIGN = {"periodic_moment": ([(2.0e-4, 4.0e-4)], "-", "amplitude of a Cm oscillation in time (not in any library)")}
 
 
@@ -48,17 +58,18 @@ class HiddenEffect:
         return asdict(self)
 
 
-def draw(rng, kinds=None, controls=("elevator", "aileron")):
-    """Draw one effect from the family (all kinds by default), uniformly in kind and size."""
-    family = {**FAMILY, **FOREIGN}
-    kinds = list(kinds or FAMILY)
+def draw(rng, kinds=None, controls=("elevator", "aileron"), family=None):
+    """Draw one effect from a family (the EFTV's by default; all kinds), uniformly in kind and size."""
+    own = FAMILY if family is None else family
+    family = {**own, **FOREIGN}
+    kinds = list(kinds or own)
     kind = kinds[int(rng.integers(len(kinds)))]
     ranges = family[kind][0]
     lo, hi = ranges[int(rng.integers(len(ranges)))]
     effect = HiddenEffect(kind, float(rng.uniform(lo, hi)))
     if kind == "control_effectiveness":
         effect.control = str(controls[int(rng.integers(len(controls)))])
-        if effect.control == "aileron" and effect.size > 1.0:
+        if own is FAMILY and effect.control == "aileron" and effect.size > 1.0:
             # more roll authority than designed drives the EFTV's roll loop towards a limit cycle at Mach 2:
             # the family keeps to losses of effectiveness on the aileron
             effect.size = float(rng.uniform(0.6, 0.8))

@@ -16,6 +16,11 @@ from pathlib import Path
 from lxml import etree
 
 AXIS_OF = {"CL": "LIFT", "CD": "DRAG", "CY": "SIDE", "Cl": "ROLL", "Cm": "PITCH", "Cn": "YAW"}
+# the same coefficients in a model whose forces are in JSBSim's stability frame (X drag aft, Z lift up)
+STABILITY_FORCE_AXIS = {"CL": "Z", "CD": "X", "CY": "Y"}
+COS_ALPHA = "<cos><property>aero/alpha-rad</property></cos>"
+SIN_ALPHA = "<sin><property>aero/alpha-rad</property></sin>"
+MINUS_SIN_ALPHA = f"<product><value>-1</value>{SIN_ALPHA}</product>"
 LENGTH_OF = {"CL": None, "CD": None, "CY": None, "Cl": "metrics/bw-ft", "Cm": "metrics/cbarw-ft", "Cn": "metrics/bw-ft"}
 
 
@@ -63,6 +68,37 @@ def regressor_xml(term, mach_property, control_properties):
     if term in control_properties:
         return f"<property>{control_properties[term]}</property>"
     raise ValueError(f"no XML for the term '{term}'")
+
+
+def placement(aero_root, coefficient):
+    """Where a term of a coefficient goes: ``[(axis element, factor XML or None), ...]``.
+
+    The identified coefficients are the harness' CL, CD, CY (wind axes) and Cl, Cm, Cn (body axes).
+    A model with its forces in stability axes X, Y, Z (drag aft, side, lift up) takes them there;
+    stability-axis roll and yaw moments get a body-axis term as its rotation by alpha
+    (Cl_b: cos(alpha) into ROLL, -sin(alpha) into YAW; Cn_b: sin(alpha) into ROLL, cos(alpha) into YAW).
+    """
+    axes = {a.get("name"): a for a in aero_root.iter("axis")}
+
+    def axis(name):
+        if name not in axes:
+            raise ValueError(f"the model's aerodynamics have no axis '{name}' for {coefficient} "
+                             f"(axes: {', '.join(sorted(axes))})")
+        return axes[name]
+
+    if coefficient in ("CL", "CD", "CY"):
+        if AXIS_OF[coefficient] in axes:
+            return [(axes[AXIS_OF[coefficient]], None)]
+        target = axis(STABILITY_FORCE_AXIS[coefficient])
+        if (target.get("frame") or "").upper() != "STABILITY":
+            raise ValueError(f"{coefficient} terms go into wind (LIFT/DRAG/SIDE) or stability-frame X/Y/Z axes; "
+                             f"axis '{target.get('name')}' has frame '{target.get('frame')}'")
+        return [(target, None)]
+    if coefficient == "Cm" or (axis(AXIS_OF[coefficient]).get("frame") or "").upper() != "STABILITY":
+        return [(axis(AXIS_OF[coefficient]), None)]
+    if coefficient == "Cl":
+        return [(axis("ROLL"), COS_ALPHA), (axis("YAW"), MINUS_SIN_ALPHA)]
+    return [(axis("ROLL"), SIN_ALPHA), (axis("YAW"), COS_ALPHA)]
 
 
 def _note(extension, name):
@@ -126,17 +162,20 @@ def write_variant(source_root, target_root, aircraft, extension, mach_property="
     if kind == "aero":
         for name, value in extension.values.items():
             coef, term = name.split(":")
-            axis = next(a for a in aero_root.iter("axis") if a.get("name") == AXIS_OF[coef])
-            fname = f"aero/coefficient/identified_{coef}_{term}"
-            fn = etree.SubElement(axis, "function", name=fname)
-            etree.SubElement(fn, "description").text = _note(extension, name)
-            factors = ["aero/qbar-psf", "metrics/Sw-sqft"] + ([LENGTH_OF[coef]] if LENGTH_OF[coef] else [])
-            product = etree.SubElement(fn, "product")
-            for factor in factors:
-                etree.SubElement(product, "property").text = factor
-            product.append(etree.fromstring(regressor_xml(term, mach_property, control_properties)))
-            etree.SubElement(product, "value").text = f"{value:.10g}"
-            functions.append(fname)
+            for axis, rotation in placement(aero_root, coef):
+                fname = f"aero/coefficient/identified_{coef}_{term}" + (f"_in_{axis.get('name')}" if rotation else "")
+                fn = etree.SubElement(axis, "function", name=fname)
+                etree.SubElement(fn, "description").text = _note(extension, name) + (
+                    f" (body axes; its {axis.get('name')} component in the stability frame)" if rotation else "")
+                factors = ["aero/qbar-psf", "metrics/Sw-sqft"] + ([LENGTH_OF[coef]] if LENGTH_OF[coef] else [])
+                product = etree.SubElement(fn, "product")
+                for factor in factors:
+                    etree.SubElement(product, "property").text = factor
+                product.append(etree.fromstring(regressor_xml(term, mach_property, control_properties)))
+                if rotation:
+                    product.append(etree.fromstring(rotation))
+                etree.SubElement(product, "value").text = f"{value:.10g}"
+                functions.append(fname)
     elif kind == "control_effectiveness":
         prop = control_properties[extension.control]
         factor = 1.0 + next(iter(extension.values.values()))

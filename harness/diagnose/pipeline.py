@@ -34,7 +34,7 @@ from harness.diagnose.explain import cause_block, residual_location, short_summa
 from harness.diagnose.extend import Extension, write_variant
 from harness.diagnose.hypotheses import Hypothesis, compare, fit
 from harness.diagnose.reconstruct import model_gravity_mps2
-from harness.diagnose.replay import CHANNELS, column_of, initial_states
+from harness.diagnose.replay import CHANNELS, column_of, frame_time_s, initial_states
 from harness.diagnose.noise import channel_noise, documented_noise
 from harness.diagnose.simulate import VariantReplay, replay_floor
 from harness.errors import InputError
@@ -113,11 +113,11 @@ def _channel_stats(measured, replayed, channels, floor):
     return out
 
 
-def _floor(simulator, data, channels, seed, documented, g_mps2):
+def _floor(simulator, data, channels, seed, documented):
     """Replay floor per channel: the sensor noise and the replay's spread under fresh noise, combined."""
     level = channel_noise(data, documented)
     noise = {c: (level[c], documented.get(c, (0.0, 0.0))[1]) for c in level}
-    spread = replay_floor(simulator, np.zeros(len(simulator.names)), np.random.default_rng(seed), noise, g_mps2)
+    spread = replay_floor(simulator, np.zeros(len(simulator.names)), np.random.default_rng(seed), noise)
     sensor = np.array([level[c] for c in channels])
     return np.sqrt(sensor**2 + spread**2)
 
@@ -218,14 +218,14 @@ def _extension_of(hypothesis, values, stds, record_name):
                      provenance={"record": record_name, "method": "equation error, then output error with JSBSim"})
 
 
-def _simulator(root, vehicle, hypothesis, data, rate_hz, controls, channels, states):
+def _simulator(root, vehicle, hypothesis, data, rate_hz, controls, channels, states, dt_s):
     kind = "aero" if hypothesis.kind == "aero" else ("cg_shift" if hypothesis.key == "cg_shift"
                                                      else hypothesis.key.split(":")[0])
     return VariantReplay(root, vehicle.name, kind, hypothesis.params, data, rate_hz, list(vehicle.controls), channels,
                          states,
                          control=hypothesis.detail.get("control"), channel=hypothesis.detail.get("channel"),
                          mach_property=vehicle.mach_property,
-                         control_properties={c: vehicle.control(c).position for c in controls})
+                         control_properties={c: vehicle.control(c).position for c in controls}, dt_s=dt_s)
 
 
 def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2, seed=0, log=print):
@@ -261,10 +261,11 @@ def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2
     g_est, g_val = model_gravity_mps2(model, estimation["alt_m"]), model_gravity_mps2(model, valid["alt_m"])
     states_est, states_val = initial_states(estimation, rate, g_est), initial_states(valid, rate, g_val)
     documented = documented_noise(model, estimation.columns)
+    dt = frame_time_s(rate, model.fdm.get_delta_t())  # the replay's frame time (delay lines count its frames)
     nominal_cause = type("Nominal", (), {"kind": "aero", "key": "aero", "params": [], "detail": {}})()
-    sim_est = _simulator(root, vehicle, nominal_cause, estimation, rate, controls, channels, states_est)
+    sim_est = _simulator(root, vehicle, nominal_cause, estimation, rate, controls, channels, states_est, dt)
     nominal_est = sim_est.nominal()
-    floor_est = _floor(sim_est, estimation, channels, seed, documented, g_est)
+    floor_est = _floor(sim_est, estimation, channels, seed, documented)
     stats_est = _channel_stats(estimation, nominal_est, channels, floor_est)
     significant = any(s["ratio"] > SIGNIFICANT_RATIO for s in stats_est.values())
     log("mismatch: " + ", ".join(f"{c} {s['ratio']:.1f}" for c, s in stats_est.items()) + " (residual / floor)")
@@ -340,7 +341,7 @@ def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2
 
     # output error with JSBSim in the loop on the mechanism's parameters, from the equation-error estimate
     mechanism = mechanism_of(winner)
-    sim = _simulator(root, vehicle, mechanism, estimation, rate, controls, channels, states_est)
+    sim = _simulator(root, vehicle, mechanism, estimation, rate, controls, channels, states_est, dt)
     z = estimation[channels].to_numpy(dtype=float)
     if replay_strong:
         oe, values, stds = _output_error(sim, mechanism.theta, mechanism.params, z, workers)
@@ -359,7 +360,7 @@ def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2
                 index = [mechanism.params.index(p) for p in kept]
                 mechanism.params, mechanism.sensitivities = kept, mechanism.sensitivities[:, :, index]
                 mechanism.theta, mechanism.std = np.array([values[p] for p in kept]), mechanism.std[index]
-                sim = _simulator(root, vehicle, mechanism, estimation, rate, controls, channels, states_est)
+                sim = _simulator(root, vehicle, mechanism, estimation, rate, controls, channels, states_est, dt)
                 oe, values, stds = _output_error(sim, mechanism.theta, kept, z, workers)
         method = f"output error ({oe.n_iter_} iterations, converged {bool(oe.converged_)})"
     else:
@@ -389,15 +390,15 @@ def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2
     if out is not None:
         extension = _extension_of(mechanism, values, stds, str(measured))
         info = write_variant(root, Path(out) / "model", aircraft, extension, vehicle.mach_property,
-                             {c: vehicle.control(c).position for c in controls})
+                             {c: vehicle.control(c).position for c in controls}, dt_s=dt)
         report["extension"] = {"aircraft_file": info["aircraft_file"], "functions": info["functions"],
                                "root": str(Path(out) / "model"), "variant": info["variant"]}
 
     # the gain on the validation record
-    sim_val = _simulator(root, vehicle, mechanism, valid, rate, controls, channels, states_val)
+    sim_val = _simulator(root, vehicle, mechanism, valid, rate, controls, channels, states_val, dt)
     before = sim_val.nominal()
     after = sim_val(np.array([values[p] for p in mechanism.params]))
-    floor_val = _floor(sim_val, valid, channels, seed + 1, documented, g_val)
+    floor_val = _floor(sim_val, valid, channels, seed + 1, documented)
     sensor_noise = channel_noise(valid[channels + ['time_s']], documented)
     channels_gain = {}
     for j, c in enumerate(channels):

@@ -61,6 +61,17 @@ def column_of(control):
     return input_name(control)
 
 
+def frame_time_s(rate_hz, model_dt_s):
+    """Frame time [s] a replay flies at: a whole number of frames per record sample, nearest the model's own.
+
+    40 Hz records on a 1/120 s model keep 1/120 s (3 frames per sample); 50 Hz records give 0.01 s.
+    """
+    per_sample = max(1, int(round(1.0 / (rate_hz * model_dt_s))))
+    if abs(per_sample * model_dt_s * rate_hz - 1.0) <= 1e-6:
+        return model_dt_s
+    return 1.0 / (rate_hz * per_sample)
+
+
 def _position_filter(values, rate_hz):
     if len(values) < 30 or POSITION_CUTOFF_HZ >= 0.5 * rate_hz:
         return values
@@ -115,12 +126,9 @@ def replay(model, data, rate_hz, controls, properties=None, channels=CHANNELS, s
     Replay
     """
     fdm = model.fdm
-    dt = fdm.get_delta_t()
-    per_sample = max(1, int(round(1.0 / (rate_hz * dt))))
-    if abs(per_sample * dt * rate_hz - 1.0) > 1e-6:
-        # fly at the whole number of frames per sample nearest to the model's own rate (50 Hz -> 100 Hz)
-        dt = 1.0 / (rate_hz * per_sample)
-        fdm.set_dt(dt)
+    dt = frame_time_s(rate_hz, fdm.get_delta_t())
+    fdm.set_dt(dt)
+    per_sample = int(round(1.0 / (rate_hz * dt)))
     manager = fdm.get_property_manager()
     columns = [c for c in channels if c in data.columns and c in TRUTH]
     reads = [([manager.get_node(p, False) for p in TRUTH[c][0]], TRUTH[c][1]) for c in columns]

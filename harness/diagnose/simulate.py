@@ -13,13 +13,15 @@ import numpy as np
 
 from harness.diagnose.extend import Extension, write_variant
 from harness.diagnose.noise import fresh_noise
-from harness.diagnose.replay import initial_states, replay
+from harness.diagnose.replay import replay
 from harness.static import StaticModel
 
 _SCRATCH = {}
-# record columns the segments' initial states are computed from (with the flight-path reconstruction)
+# initial-state columns that fresh noise perturbs in the replay floor (coloured noise: all of them;
+# white noise: the angles and rates only, as calibrated on the EFTV's null records)
 STATE_SOURCES = ("alt_m", "vt_mps", "alpha_rad", "beta_rad", "theta_rad", "phi_rad", "psi_rad", "p_radps",
-                 "q_radps", "r_radps", "ax_mps2", "ay_mps2", "az_mps2")
+                 "q_radps", "r_radps")
+WHITE_STATES = ("theta_rad", "phi_rad", "p_radps", "q_radps", "r_radps", "alpha_rad", "beta_rad")
 
 
 class VariantReplay:
@@ -45,10 +47,14 @@ class VariantReplay:
     control, channel : str, optional
     mach_property : str
     control_properties : dict
+    segment_s : float
+        Replay segment length [s].
+    dt_s : float
+        Frame time of the replay [s] (the variant's delay line counts frames of it).
     """
 
     def __init__(self, source_root, aircraft, kind, names, data, rate_hz, controls, channels, states, control=None,
-                 channel=None, mach_property="velocities/mach", control_properties=None, segment_s=5.0):
+                 channel=None, mach_property="velocities/mach", control_properties=None, segment_s=5.0, dt_s=1.0 / 120.0):
         self.source_root = str(source_root)
         self.aircraft = aircraft
         self.kind = kind
@@ -63,6 +69,7 @@ class VariantReplay:
         self.mach_property = mach_property
         self.control_properties = dict(control_properties or {})
         self.segment_s = segment_s
+        self.dt_s = dt_s
 
     def model(self, theta):
         """Load the variant for ``theta`` (sensor kinds need no XML change)."""
@@ -75,7 +82,7 @@ class VariantReplay:
         extension = Extension(self.kind, dict(zip(self.names, map(float, theta))), control=self.control,
                               channel=self.channel)
         info = write_variant(self.source_root, root, self.aircraft, extension, self.mach_property,
-                             self.control_properties)
+                             self.control_properties, dt_s=self.dt_s)
         return StaticModel(info["variant"], root)
 
     def sensors(self, theta):
@@ -99,13 +106,14 @@ class VariantReplay:
         return result.outputs[self.channels].to_numpy(dtype=float)
 
 
-def replay_floor(simulator, theta, rng, noise, g_mps2):
+def replay_floor(simulator, theta, rng, noise):
     """The replay's own uncertainty: RMS change when inputs and initial states get fresh noise.
 
-    The measured surface positions and the channels the segments' initial states come from carry
-    noise that the replay propagates (open loop, a near-neutral roll mode amplifies it); a second
-    replay from the record plus independent noise of the same kind shows how much. The initial
-    states are recomputed from the perturbed record exactly as for the first replay.
+    The measured surface positions and the segments' initial states carry noise that the replay
+    propagates (open loop, a near-neutral roll mode amplifies it); a second replay with independent
+    noise of the measured kind shows how much. White noise enters the initial states at half its
+    level (the local cubic fit of :func:`harness.diagnose.replay.initial_states` averages it);
+    coloured noise, correlated over more samples than that fit spans, at its full level.
 
     Parameters
     ----------
@@ -114,8 +122,6 @@ def replay_floor(simulator, theta, rng, noise, g_mps2):
     rng : numpy.random.Generator
     noise : dict
         ``{column: (sigma, tau_s)}``: level [SI] and correlation time [s] (0: white) of each column.
-    g_mps2 : float or ndarray
-        Gravity of the flight-path reconstruction [m/s^2].
 
     Returns
     -------
@@ -124,13 +130,21 @@ def replay_floor(simulator, theta, rng, noise, g_mps2):
     """
     base = simulator(theta)
     data = simulator.data.copy()
-    inputs = [c for c in data.columns if c.endswith(("_rad", "_norm")) and c.split("_")[0] in simulator.controls]
-    for column in inputs + [c for c in STATE_SOURCES if c in data.columns]:
+    n = len(data)
+    for column in [c for c in data.columns if c.endswith(("_rad", "_norm")) and c.split("_")[0] in simulator.controls]:
         if column in noise:
             sigma, tau_s = noise[column]
-            data[column] = data[column] + fresh_noise(len(data), sigma, tau_s, simulator.rate_hz, rng)
+            data[column] = data[column] + fresh_noise(n, sigma, tau_s, simulator.rate_hz, rng)
+    states = simulator.states.copy()
+    for column in STATE_SOURCES:
+        if column in states.columns and column in noise:
+            sigma, tau_s = noise[column]
+            if tau_s > 0:
+                states[column] = states[column] + fresh_noise(n, sigma, tau_s, simulator.rate_hz, rng)
+            elif column in WHITE_STATES:
+                states[column] = states[column] + rng.normal(0.0, 0.5 * sigma, n)
     other = VariantReplay.__new__(VariantReplay)
     other.__dict__.update(simulator.__dict__)
-    other.data, other.states = data, initial_states(data, simulator.rate_hz, g_mps2)
+    other.data, other.states = data, states
     perturbed = other(theta)
     return np.sqrt(np.mean((perturbed - base) ** 2, axis=0))
