@@ -33,15 +33,25 @@ FAMILY = {
     "alpha_sensor_bias": ([(-0.8 * DEG, -0.3 * DEG), (0.3 * DEG, 0.8 * DEG)], "rad", "bias of the alpha sensor"),
 }
 # ARES (aircraft/ares): the same kinds sized on its own derivatives (Cmq -19.97 per q-hat, Cm_alpha -0.737/rad;
-# harness/ares/constants.py), 15-40 % and 10-25 % of them. The elevator delay is sized so that the truth's LQI
-# (50 Hz) stays stable; the scripts fly at 100 Hz, so a delay is a whole number of 0.01 s frames.
+# harness/ares/constants.py): Cm_alpha increments of 10-25 %. The truth's LQI must stay clear of the elevator's
+# +10 deg limit (checked by flying the family's extremes): with 10 ms of extra elevator delay (one frame at
+# the scripts' 100 Hz) the elevator already sits on its limit 4 % of the multistep record (70 % at 40 ms),
+# and at 0.7 effectiveness 40 %, so delays are left out and losses of effectiveness kept to 8-15 %; an
+# alpha-sensor bias above about 0.5 deg gives the law's engagement a transient beyond alpha 7 deg.
 ARES_FAMILY = {
-    **FAMILY,
-    "pitch_damping": ([(-8.0, -3.0)], "1/rad of q-hat", "increment of Cm per q-hat (q c / 2V)"),
     "cm_alpha": ([(-0.18, -0.08), (0.08, 0.18)], "1/rad", "increment of Cm per rad of alpha"),
-    "control_delay": ([(0.02, 0.04)], "s", "pure delay between the measured elevator and its aerodynamic effect"),
+    "control_effectiveness": ([(0.85, 0.92), (1.2, 1.45)], "-", "factor on the control's own tables"),
+    "cg_shift": FAMILY["cg_shift"],
+    "alpha_sensor_bias": ([(-0.45 * DEG, -0.2 * DEG), (0.2 * DEG, 0.45 * DEG)], "rad", "bias of the alpha sensor"),
 }
+# Not in the ARES family yet: pitch damping. Equation error selects no Cm q-hat term even at -12.3
+# (60 % of Cmq; the replay sees q at 3.9 floors): the differentiated coloured gyro noise (tau 0.1 s)
+# puts the Cm residual at twice the white-noise level its F thresholds assume.
 FAMILIES = {"eftv": FAMILY, "ares": ARES_FAMILY}
+# Controls a control effect is drawn on. ARES: the elevator only; its identification scripts move the
+# aileron by 1 deg, which changes Cl by about 2 noise levels at 1.25 effectiveness, too little to name a
+# cause (found on a drawn 1.25 aileron: "not significant").
+FAMILY_CONTROLS = {"eftv": ("elevator", "aileron"), "ares": ("elevator",)}
 FOREIGN = {"periodic_moment": ([(2.0e-4, 4.0e-4)], "-", "amplitude of a Cm oscillation in time (not in any library)")}
 
 

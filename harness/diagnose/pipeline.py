@@ -298,7 +298,20 @@ def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2
     ranked.sort(key=lambda h: h.bic)
     best_bic = ranked[0].bic
     close = [h for h in ranked if h.bic - best_bic <= 6.0]
-    winner = sorted(close, key=lambda h: (h.k, h.kind == "aero", h.bic))[0]
+    # parsimony among the close ones: fewest parameters, then BIC (a mechanism wins a tie with aero terms)
+    winner = sorted(close, key=lambda h: (h.k, h.bic, h.kind == "aero"))[0]
+    # An air-data bias that the flight-path reconstruction finds, independent of any aerodynamic model,
+    # outranks the equation-error ranking: in near-level flight (constant CL) a CG shift or an elevator
+    # effectiveness moves Cm the way an alpha bias does, and the force-coefficient background of every
+    # mechanism absorbs the CL evidence that would tell them apart.
+    kinematic = [f"sensor_bias:{c['channel']}" for c in consistency
+                 if c["channel"] in ("alpha_rad", "beta_rad") and not c["consistent"]]
+    flagged = [h for h in ranked if h.key in kinematic]
+    if flagged and winner.key not in kinematic:
+        notes.append(f"the flight-path reconstruction finds a bias of {flagged[0].detail.get('channel', flagged[0].key)} "
+                     f"independent of the aerodynamic model; it is preferred to '{winner.key}' (BIC lower by "
+                     f"{flagged[0].bic - winner.bic:.0f})")
+        winner = flagged[0]
     ranked = [winner] + [h for h in ranked if h is not winner]
     diagnosis.hypotheses = ranked
     strength = _strength(mechanism_of(winner), evidence)

@@ -1,0 +1,69 @@
+"""`harness diagnose --aircraft ares` finds an effect hidden in ARES truth data, drawn at random.
+
+As tests/test_diagnose_family.py, on the Mars airplane: coloured sensor noise, an open-loop spiral
+(+0.016 1/s) and a slow height mode, a powered vehicle (thrust replayed from the throttle record).
+Each case draws (seeded, HARNESS_FAMILY_SEED to redraw) an effect from harness.hidden_effects.ARES_FAMILY,
+builds it into a copy of the repository, flies the multistep identification script for estimation
+and the multisine script for validation, and checks the diagnosis against what was drawn.
+"""
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from harness.fly import fly_to_file
+from harness.hidden_effects import ARES_FAMILY, FAMILY_CONTROLS, draw, make_truth_root
+from test_diagnose_family import expected, truth_value
+
+SEED = int(os.environ.get("HARNESS_FAMILY_SEED", "20261213"))
+KINDS = sorted(ARES_FAMILY)
+FRAME_S = 0.01  # the ARES scripts fly at 100 Hz
+
+
+def diagnose_truth(repo_root, tmp_path, effect, seed):
+    root = repo_root
+    if effect is not None:
+        root = make_truth_root(repo_root, tmp_path / "truth", "ares", effect, dt_s=FRAME_S)
+    est, val = tmp_path / "estimation.csv", tmp_path / "validation.csv"
+    fly_to_file(repo_root / "scripts/ares_pid_multistep.xml", est, root=root, seed=seed)
+    fly_to_file(repo_root / "scripts/ares_pid_multisine.xml", val, root=root, seed=seed + 1)
+    out = tmp_path / "diagnosis"
+    done = subprocess.run([sys.executable, "-m", "harness", "diagnose", "--aircraft", "ares", "--measured", str(est),
+                           "--validation", str(val), "--root", str(repo_root), "--out", str(out)],
+                          capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-3000:]
+    return json.loads((out / "report.json").read_text()), out
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_hidden_effect_is_found_on_ares(repo_root, tmp_path, kind):
+    rng = np.random.default_rng([SEED, 7, KINDS.index(kind)])
+    effect = draw(rng, kinds=[kind], controls=FAMILY_CONTROLS["ares"], family=ARES_FAMILY)
+    print(f"HARNESS_FAMILY_SEED={SEED}: drew {effect.to_dict()}")
+    report, out = diagnose_truth(repo_root, tmp_path, effect, seed=int(rng.integers(1, 10_000)))
+    assert report["mismatch"]["significant"], report["mismatch"]
+    assert report["cause"] is not None, report.get("best_candidate")
+    kind_expected, estimate_of = expected(effect)
+    assert report["cause"]["kind"] == kind_expected, report["cause"]["summary"]
+    if effect.control:
+        assert report["cause"]["control"]["name"] == effect.control
+    if effect.kind == "alpha_sensor_bias":
+        assert report["cause"]["sensor"]["channel"] == "alpha_rad"
+    value, std = estimate_of(report)
+    assert abs(value - truth_value(effect)) <= 3 * std, (value, std, truth_value(effect))
+    gain = report["gain"]
+    assert gain["excited_channels"], gain
+    for channel in gain["excited_channels"]:
+        assert gain["channels"][channel]["reduction_pct"] >= 70.0, (channel, gain["channels"][channel])
+    # the extended model is a stock-runnable root with the nominal aircraft's scripts switched to it
+    assert (out / "model" / "scripts" / "ares_pid_multistep.xml").is_file()
+
+
+def test_nominal_ares_record_has_no_cause(repo_root, tmp_path):
+    report, _ = diagnose_truth(repo_root, tmp_path, None, seed=int(SEED % 9967))
+    assert not report["mismatch"]["significant"], report["mismatch"]
+    assert report["cause"] is None and report["extension"] is None
