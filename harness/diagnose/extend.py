@@ -74,7 +74,8 @@ def placement(aero_root, coefficient):
     """Where a term of a coefficient goes: ``[(axis element, factor XML or None), ...]``.
 
     The identified coefficients are the harness' CL, CD, CY (wind axes) and Cl, Cm, Cn (body axes).
-    A model with its forces in stability axes X, Y, Z (drag aft, side, lift up) takes them there;
+    A model with its forces in stability axes X, Y, Z (drag aft, side, lift up) takes them there
+    (exact at zero sideslip; at beta the wind-axis drag and side force mix by sin(beta), 1.7 % per deg);
     stability-axis roll and yaw moments get a body-axis term as its rotation by alpha
     (Cl_b: cos(alpha) into ROLL, -sin(alpha) into YAW; Cn_b: sin(alpha) into ROLL, cos(alpha) into YAW).
     """
