@@ -17,7 +17,7 @@ import pytest
 
 from harness.fly import fly_to_file
 from harness.hidden_effects import ARES_FAMILY, FAMILY_CONTROLS, draw, make_truth_root
-from test_diagnose_family import expected, truth_value
+from test_diagnose_family import assert_found
 
 SEED = int(os.environ.get("HARNESS_FAMILY_SEED", "20261213"))
 KINDS = sorted(ARES_FAMILY)
@@ -45,19 +45,7 @@ def test_hidden_effect_is_found_on_ares(repo_root, tmp_path, kind):
     effect = draw(rng, kinds=[kind], controls=FAMILY_CONTROLS["ares"], family=ARES_FAMILY)
     print(f"HARNESS_FAMILY_SEED={SEED}: drew {effect.to_dict()}")
     report, out = diagnose_truth(repo_root, tmp_path, effect, seed=int(rng.integers(1, 10_000)))
-    assert report["mismatch"]["significant"], report["mismatch"]
-    assert report["cause"] is not None, report.get("best_candidate")
-    kind_expected, estimate_of = expected(effect)
-    assert report["cause"]["kind"] == kind_expected, report["cause"]["summary"]
-    if effect.control:
-        assert report["cause"]["control"]["name"] == effect.control
-    if effect.kind == "alpha_sensor_bias":
-        assert report["cause"]["sensor"]["channel"] == "alpha_rad"
-    value, std = estimate_of(report)
-    assert abs(value - truth_value(effect)) <= 3 * std, (value, std, truth_value(effect))
-    gain = report["gain"]
-    for channel in gain["excited_channels"]:
-        assert gain["channels"][channel]["reduction_pct"] >= 70.0, (channel, gain["channels"][channel])
+    assert_found(report, effect)
     # the extended model is a stock-runnable root with the nominal aircraft's scripts switched to it
     assert (out / "model" / "scripts" / "ares_pid_multistep.xml").is_file()
 

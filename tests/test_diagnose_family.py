@@ -45,6 +45,24 @@ def _term(report, coefficient, regressor):
     return terms[0]["value"], terms[0]["std"]
 
 
+def assert_found(report, effect):
+    """The report names the drawn effect: kind, control or channel, estimate within 3 standard errors,
+    and at least a 70 % validation RMS cut on every excited channel."""
+    assert report["mismatch"]["significant"], report["mismatch"]
+    assert report["cause"] is not None, report.get("best_candidate")
+    kind_expected, estimate_of = expected(effect)
+    assert report["cause"]["kind"] == kind_expected, report["cause"]["summary"]
+    if effect.control:
+        assert report["cause"]["control"]["name"] == effect.control
+    if effect.kind == "alpha_sensor_bias":
+        assert report["cause"]["sensor"]["channel"] == "alpha_rad"
+    value, std = estimate_of(report)
+    assert abs(value - truth_value(effect)) <= 3 * std, (value, std, truth_value(effect))
+    gain = report["gain"]
+    for channel in gain["excited_channels"]:
+        assert gain["channels"][channel]["reduction_pct"] >= 70.0, (channel, gain["channels"][channel])
+
+
 def truth_value(effect):
     if effect.kind == "control_delay":
         return effect.extra["delay_s"]
@@ -75,19 +93,7 @@ def test_hidden_effect_is_found(repo_root, tmp_path, kind):
     effect = draw(rng, kinds=[kind])
     print(f"HARNESS_FAMILY_SEED={SEED}: drew {effect.to_dict()}")
     report, out, stdout = diagnose_truth(repo_root, tmp_path, effect, seed=int(rng.integers(1, 10_000)))
-    assert report["mismatch"]["significant"], report["mismatch"]
-    assert report["cause"] is not None, report.get("best_candidate")
-    kind_expected, estimate_of = expected(effect)
-    assert report["cause"]["kind"] == kind_expected, report["cause"]["summary"]
-    if effect.control:
-        assert report["cause"]["control"]["name"] == effect.control
-    if effect.kind == "alpha_sensor_bias":
-        assert report["cause"]["sensor"]["channel"] == "alpha_rad"
-    value, std = estimate_of(report)
-    assert abs(value - truth_value(effect)) <= 3 * std, (value, std, truth_value(effect))
-    gain = report["gain"]
-    for channel in gain["excited_channels"]:
-        assert gain["channels"][channel]["reduction_pct"] >= 70.0, (channel, gain["channels"][channel])
+    assert_found(report, effect)
     assert (out / "report.html").is_file() and report["extension"]["functions"]
     assert stdout.count("\n") >= 3  # the printed summary: mismatch, cause, gain, files
 
