@@ -44,9 +44,12 @@ ARES_FAMILY = {
     "cg_shift": FAMILY["cg_shift"],
     "alpha_sensor_bias": ([(-0.45 * DEG, -0.2 * DEG), (0.2 * DEG, 0.45 * DEG)], "rad", "bias of the alpha sensor"),
 }
-# Not in the ARES family yet: pitch damping. Equation error selects no Cm q-hat term even at -12.3
-# (60 % of Cmq; the replay sees q at 3.9 floors): the differentiated coloured gyro noise (tau 0.1 s)
-# puts the Cm residual at twice the white-noise level its F thresholds assume.
+# Not in the ARES family yet: pitch damping. At -12.3 (60 % of Cmq; the replay sees q at 3.9 floors) the
+# stepwise regression selects Cm q-hat = -11.3, but the aero hypothesis loses the BIC ranking: equation
+# error's CL artefact (CL residual 11 times its white-noise level, N/N_eff 200) dominates the weighted RSS
+# of all six coefficients, so a Cm term explains 2 % of it. A BIC summed per coefficient, each on its own
+# effective sample size, finds -12.17 +- 0.17 (and -5.91 +- 0.18 for a drawn -6.08), but it then names an
+# EFTV alpha bias of -0.8 deg a CG shift: not adopted until the ranking is reworked as a whole.
 FAMILIES = {"eftv": FAMILY, "ares": ARES_FAMILY}
 # Controls a control effect is drawn on. ARES: the elevator only; its identification scripts move the
 # aileron by 1 deg, which changes Cl by about 2 noise levels at 1.25 effectiveness, too little to name a
