@@ -33,23 +33,19 @@ FAMILY = {
     "alpha_sensor_bias": ([(-0.8 * DEG, -0.3 * DEG), (0.3 * DEG, 0.8 * DEG)], "rad", "bias of the alpha sensor"),
 }
 # ARES (aircraft/ares): the same kinds sized on its own derivatives (Cmq -19.97 per q-hat, Cm_alpha -0.737/rad;
-# harness/ares/constants.py): Cm_alpha increments of 10-25 %. The truth's LQI must stay clear of the elevator's
+# harness/ares/constants.py): Cmq increments of 25-50 % (at 23 %, -4.5, neither the replay nor equation error
+# was significant), Cm_alpha increments of 10-25 %. The truth's LQI must stay clear of the elevator's
 # +10 deg limit (checked by flying the family's extremes): with 10 ms of extra elevator delay (one frame at
 # the scripts' 100 Hz) the elevator already sits on its limit 4 % of the multistep record (70 % at 40 ms),
 # and at 0.7 effectiveness 40 %, so delays are left out and losses of effectiveness kept to 8-15 %; an
 # alpha-sensor bias above about 0.5 deg gives the law's engagement a transient beyond alpha 7 deg.
 ARES_FAMILY = {
+    "pitch_damping": ([(-10.0, -5.0)], "1/rad of q-hat", "increment of Cm per q-hat (q c / 2V)"),
     "cm_alpha": ([(-0.18, -0.08), (0.08, 0.18)], "1/rad", "increment of Cm per rad of alpha"),
     "control_effectiveness": ([(0.85, 0.92), (1.2, 1.45)], "-", "factor on the control's own tables"),
     "cg_shift": FAMILY["cg_shift"],
     "alpha_sensor_bias": ([(-0.45 * DEG, -0.2 * DEG), (0.2 * DEG, 0.45 * DEG)], "rad", "bias of the alpha sensor"),
 }
-# Not in the ARES family yet: pitch damping. At -12.3 (60 % of Cmq; the replay sees q at 3.9 floors) the
-# stepwise regression selects Cm q-hat = -11.3, but the aero hypothesis loses the BIC ranking: equation
-# error's CL artefact (CL residual 11 times its white-noise level, N/N_eff 200) dominates the weighted RSS
-# of all six coefficients, so a Cm term explains 2 % of it. A BIC summed per coefficient, each on its own
-# effective sample size, finds -12.17 +- 0.17 (and -5.91 +- 0.18 for a drawn -6.08), but it then names an
-# EFTV alpha bias of -0.8 deg a CG shift: not adopted until the ranking is reworked as a whole.
 FAMILIES = {"eftv": FAMILY, "ares": ARES_FAMILY}
 # Controls a control effect is drawn on. ARES: the elevator only; its identification scripts move the
 # aileron by 1 deg, which changes Cl by about 2 noise levels at 1.25 effectiveness, too little to name a

@@ -60,6 +60,9 @@ class Evidence:
     span_m, chord_m : float
     sensors : dict of ndarray (N,)
         Measured alpha_rad and beta_rad.
+    weight_scale : ndarray (6,), optional
+        Noise level each coefficient is weighted with in the fits (default ``scale``);
+        :func:`compare` sets it from the residual the best first-pass hypothesis leaves.
     """
 
     residual: np.ndarray
@@ -75,10 +78,16 @@ class Evidence:
     span_m: float
     chord_m: float
     sensors: dict
+    weight_scale: np.ndarray = None
 
     @property
     def n(self):
         return self.residual.shape[0]
+
+    @property
+    def weights(self):
+        """Per-coefficient weights of the fits (1 / noise level)."""
+        return 1.0 / (self.scale if self.weight_scale is None else self.weight_scale)
 
 
 @dataclass
@@ -95,6 +104,8 @@ class Hypothesis:
     sensitivities : ndarray (N, 6, k)
     theta, std, std_white : ndarray (k,)
     rss, bic : float
+    rss_each : ndarray (6,)
+        Weighted residual sum of squares of each coefficient.
     explained : float
         Fraction of the weighted residual sum of squares it removes.
     detail : dict
@@ -110,6 +121,7 @@ class Hypothesis:
     std: np.ndarray = None
     std_white: np.ndarray = None
     rss: float = np.nan
+    rss_each: np.ndarray = None
     bic: float = np.nan
     explained: float = 0.0
     residual_after: np.ndarray = None
@@ -146,7 +158,7 @@ def fit(hypothesis, evidence, n_eff, coloured=True):
     ``coloured=False`` leaves ``std`` at the white-residual value (cheap: the ranking needs only the RSS);
     :func:`coloured_std` completes it for the hypotheses that are kept.
     """
-    w = 1.0 / evidence.scale
+    w = evidence.weights
     s = hypothesis.sensitivities * w[None, :, None]
     r = evidence.residual * w[None, :]
     a = s.reshape(-1, hypothesis.k)
@@ -167,8 +179,9 @@ def fit(hypothesis, evidence, n_eff, coloured=True):
         coloured_std(hypothesis)
     hypothesis.rss = rss
     hypothesis.explained = 1.0 - rss / rss0 if rss0 > 0 else 0.0
+    hypothesis.rss_each = np.maximum(np.sum(after**2, axis=0), 1e-300)
     hypothesis.bic = n_eff * np.log(rss / n_total) + hypothesis.k * np.log(n_eff)
-    hypothesis.residual_after = after * evidence.scale[None, :]
+    hypothesis.residual_after = after / w[None, :]
     return hypothesis
 
 
@@ -247,6 +260,7 @@ class Comparison:
     winner: Hypothesis
     p_value: float
     n_eff: float
+    n_eff_coefficients: np.ndarray
 
 
 def with_background(mechanism, evidence, inflation, n_eff):
@@ -271,6 +285,41 @@ def with_background(mechanism, evidence, inflation, n_eff):
     return fit(combined, evidence, n_eff, coloured=False)
 
 
+def reweight(candidates, reference, evidence, n_eff):
+    """Second pass: weight and score every candidate by the noise that ``reference`` leaves.
+
+    The first pass weights each coefficient by its white-noise level. Where a residual is coloured
+    (equation error's CL artefact, differentiated coloured gyro noise: ten and three white-noise levels
+    on ARES), that over-weights it: a mechanism acting on several coefficients is pulled by the worst
+    of them, and one pooled RSS lets the largest unexplained residual drown a moment term. The residual
+    of the best first-pass candidate gives each coefficient its effective noise level (RMS times the
+    square root of N / N_eff) and its effective sample size; every candidate is refitted with those
+    weights and scored by the sum of the coefficients' log-likelihoods, each on its own effective
+    sample size (an unknown variance per coefficient, as in output error). The sample sizes come from
+    the residual after the fit, not from the nominal one: the effect itself is a slow signal and would
+    make the coefficient carrying it look like a handful of samples.
+
+    Returns
+    -------
+    ndarray (6,)
+        Effective sample size of each coefficient.
+    """
+    after = reference.residual_after
+    n_each = np.array([effective_samples(after[:, j]) for j in range(len(COEFFICIENTS))])
+    level = np.sqrt(np.mean(after**2, axis=0) * evidence.n / n_each)
+    evidence.weight_scale = np.maximum(level, evidence.scale)
+    for h in candidates:
+        fit(h, evidence, n_eff, coloured=False)
+        per_coefficient_bic(h, n_each, evidence.n)
+    return n_each
+
+
+def per_coefficient_bic(hypothesis, n_each, n):
+    """BIC from the coefficients' own RSS and effective sample sizes ``n_each`` (6,), ``n`` samples each."""
+    hypothesis.bic = float(np.sum(n_each * np.log(hypothesis.rss_each / n)) + hypothesis.k * np.log(np.sum(n_each)))
+    return hypothesis
+
+
 def compare(evidence, controls):
     """Fit every hypothesis and rank them by BIC (best first).
 
@@ -290,14 +339,15 @@ def compare(evidence, controls):
     if aero.k:
         aero.detail["mechanism_params"] = list(aero.params)
         candidates.append(fit(aero, evidence, n_eff, coloured=False))
+    n_each = reweight(candidates, min(candidates, key=lambda h: h.bic), evidence, n_eff)
     ranked = sorted(candidates, key=lambda h: h.bic)
     for h in ranked[:COLOURED_TOP]:
         coloured_std(h)
     ranked = ranked[:COLOURED_TOP]
     best = ranked[0]
-    total = float(np.sum((evidence.residual / evidence.scale) ** 2))
+    total = float(np.sum((evidence.residual * evidence.weights) ** 2))
     gain = total - best.rss
     dof2 = max(1.0, n_eff - best.k)
     f_value = (gain / best.k) / (best.rss / evidence.residual.size) / (evidence.residual.size / n_eff)
     p_value = float(stats.f.sf(f_value, best.k, dof2))
-    return Comparison(ranked, best, p_value, n_eff)
+    return Comparison(ranked, best, p_value, n_eff, n_each)

@@ -32,7 +32,7 @@ from harness.diagnose.coefficients import COEFFICIENTS
 from harness.diagnose.evidence import build_evidence
 from harness.diagnose.explain import cause_block, residual_location, short_summary, why_rejected
 from harness.diagnose.extend import Extension, write_variant
-from harness.diagnose.hypotheses import Hypothesis, compare, fit
+from harness.diagnose.hypotheses import Hypothesis, compare, fit, per_coefficient_bic
 from harness.diagnose.reconstruct import model_gravity_mps2
 from harness.diagnose.replay import CHANNELS, column_of, frame_time_s, initial_states
 from harness.diagnose.noise import channel_noise, documented_noise
@@ -129,7 +129,7 @@ def _practical_aero(hypothesis, evidence, n_eff):
     but changes no output). Refit with the kept terms."""
     if not hypothesis.k:
         return hypothesis
-    w = 1.0 / evidence.scale
+    w = evidence.weights
     r = (evidence.residual * w[None, :]).reshape(-1)
     rss0 = float(r @ r)
     gain_full = rss0 - hypothesis.rss
@@ -292,6 +292,7 @@ def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2
     comparison = compare(evidence, controls)
     for h in comparison.ranked:
         _practical_aero(h, evidence, comparison.n_eff)
+        per_coefficient_bic(h, comparison.n_eff_coefficients, evidence.n)  # the ranking's BIC after pruning
     ranked = [h for h in comparison.ranked if h.k and _mechanism_matters(h, evidence)]
     if not ranked:
         ranked = [h for h in comparison.ranked if h.k]
@@ -386,7 +387,7 @@ def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2
                   f"an output-error refinement)")
     log(f"output error: {', '.join(f'{k} = {v:.5g} +- {stds[k]:.2g}' for k, v in values.items())}")
     cause = cause_block(mechanism, values, stds)
-    total = float(np.sum((evidence.residual / evidence.scale) ** 2))
+    total = float(np.sum((evidence.residual * evidence.weights) ** 2))
     cause["alternatives"] = [{"summary": short_summary(h), "why_rejected": why_rejected(h, winner, total)}
                              for h in ranked[1:4]]
     cause["equation_error_estimate"] = {p: [float(v), float(s)] for p, v, s in zip(winner.params, winner.theta, winner.std)
