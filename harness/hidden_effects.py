@@ -46,11 +46,10 @@ ARES_FAMILY = {
     "cg_shift": FAMILY["cg_shift"],
     "alpha_sensor_bias": ([(-0.45 * DEG, -0.2 * DEG), (0.2 * DEG, 0.45 * DEG)], "rad", "bias of the alpha sensor"),
 }
-FAMILIES = {"eftv": FAMILY, "ares": ARES_FAMILY}
-# Controls a control effect is drawn on. ARES: the elevator only; its identification scripts move the
+# The control an ARES control effect is drawn on: the elevator only; its identification scripts move the
 # aileron by 1 deg, which changes Cl by about 2 noise levels at 1.25 effectiveness, too little to name a
 # cause (found on a drawn 1.25 aileron: "not significant").
-FAMILY_CONTROLS = {"eftv": ("elevator", "aileron"), "ares": ("elevator",)}
+ARES_CONTROLS = ("elevator",)
 FOREIGN = {"periodic_moment": ([(2.0e-4, 4.0e-4)], "-", "amplitude of a Cm oscillation in time (not in any library)")}
 
 

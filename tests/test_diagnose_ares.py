@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from harness.fly import fly_to_file
-from harness.hidden_effects import ARES_FAMILY, FAMILY_CONTROLS, draw, make_truth_root
+from harness.hidden_effects import ARES_CONTROLS, ARES_FAMILY, draw, make_truth_root
 from test_diagnose_family import assert_found
 
 SEED = int(os.environ.get("HARNESS_FAMILY_SEED", "20261213"))
@@ -42,7 +42,7 @@ def diagnose_truth(repo_root, tmp_path, effect, seed):
 @pytest.mark.parametrize("kind", KINDS)
 def test_hidden_effect_is_found_on_ares(repo_root, tmp_path, kind):
     rng = np.random.default_rng([SEED, 7, KINDS.index(kind)])
-    effect = draw(rng, kinds=[kind], controls=FAMILY_CONTROLS["ares"], family=ARES_FAMILY)
+    effect = draw(rng, kinds=[kind], controls=ARES_CONTROLS, family=ARES_FAMILY)
     print(f"HARNESS_FAMILY_SEED={SEED}: drew {effect.to_dict()}")
     report, out = diagnose_truth(repo_root, tmp_path, effect, seed=int(rng.integers(1, 10_000)))
     assert_found(report, effect)
