@@ -15,10 +15,12 @@ sensor bias            sensor  -dC/ds * b (the model was evaluated at the biased
 sensor scale factor    sensor  -dC/ds * s (k - 1) / k, written (k - 1) to first order
 =====================  ======  ================================================================
 
-Each is fitted by weighted least squares over the stacked coefficients (weights:
-the noise level of each coefficient's residual), with standard errors corrected
-for coloured residuals (Morelli and Klein 1997). They are compared by the
-Bayesian information criterion on the effective sample size; among hypotheses
+Each is fitted by weighted least squares over the stacked coefficients, with
+standard errors corrected for coloured residuals (Morelli and Klein 1997): first
+weighted by each coefficient's white-noise level, then (:func:`reweight`) refitted
+with the effective noise level that the best first-pass candidate leaves. They are
+compared by the Bayesian information criterion, summed over the coefficients on
+each one's effective sample size; among hypotheses
 whose BIC is within :data:`PARSIMONY_BIC` of the best, the one with fewer
 parameters, then a single physical mechanism over aero increments, is preferred.
 """
