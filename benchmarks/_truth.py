@@ -18,6 +18,11 @@ REPO = Path(__file__).resolve().parents[1]
 AIRCRAFT = "eftv"
 ESTIMATION_SCRIPT = "scripts/eftv_pid_mach135.xml"
 VALIDATION_SCRIPT = "scripts/eftv_pid_mach2.xml"
+# aircraft -> (estimation script, validation script, frame time of the scripts [s])
+EXPERIMENTS = {
+    "eftv": (ESTIMATION_SCRIPT, VALIDATION_SCRIPT, 1.0 / 120.0),
+    "ares": ("scripts/ares_pid_multistep.xml", "scripts/ares_pid_multisine.xml", 0.01),
+}
 WITHIN_STD = 3.0  # estimate within 3 reported standard errors of the injected value
 GAIN_MIN_PCT = 70.0  # validation RMS cut on every excited channel
 
@@ -134,7 +139,7 @@ def grade(effect, report):
     return out
 
 
-def run_case(effect, seed_estimation, seed_validation, workers=1, diagnose_seed=0, keep=None):
+def run_case(effect, seed_estimation, seed_validation, workers=1, diagnose_seed=0, keep=None, aircraft=AIRCRAFT):
     """Make the truth records of one case and diagnose them; never raises.
 
     Parameters
@@ -147,6 +152,8 @@ def run_case(effect, seed_estimation, seed_validation, workers=1, diagnose_seed=
         Processes inside the diagnosis (1 when cases run in parallel).
     keep : path, optional
         Folder to keep the records in (default: a scratch folder removed afterwards).
+    aircraft : str
+        A key of :data:`EXPERIMENTS`.
 
     Returns
     -------
@@ -157,6 +164,7 @@ def run_case(effect, seed_estimation, seed_validation, workers=1, diagnose_seed=
     from harness.fly import fly_to_file
     from harness.hidden_effects import make_truth_root
 
+    estimation_script, validation_script, frame_s = EXPERIMENTS[aircraft]
     lines = []
     result = {"effect": effect.to_dict() if effect is not None else None,
               "seed_estimation": seed_estimation, "seed_validation": seed_validation,
@@ -166,20 +174,20 @@ def run_case(effect, seed_estimation, seed_validation, workers=1, diagnose_seed=
         try:
             start = time.perf_counter()
             if effect is not None:
-                root = make_truth_root(REPO, scratch / "truth", AIRCRAFT, effect)
+                root = make_truth_root(REPO, scratch / "truth", aircraft, effect, dt_s=frame_s)
             else:
                 root = REPO
             folder = Path(keep) if keep else scratch
             folder.mkdir(parents=True, exist_ok=True)
             est = folder / f"est_{seed_estimation}.csv"
             val = folder / f"val_{seed_validation}.csv"
-            fly_to_file(Path(root) / ESTIMATION_SCRIPT, est, root=root, seed=seed_estimation)
-            fly_to_file(Path(root) / VALIDATION_SCRIPT, val, root=root, seed=seed_validation)
+            fly_to_file(Path(root) / estimation_script, est, root=root, seed=seed_estimation)
+            fly_to_file(Path(root) / validation_script, val, root=root, seed=seed_validation)
             result["fly_s"] = time.perf_counter() - start
             if effect is not None:
                 result["effect"] = effect.to_dict()  # make_truth_root records the realised delay in extra
             start = time.perf_counter()
-            d = diagnose(AIRCRAFT, est, val, root=REPO, out=None, workers=workers, seed=diagnose_seed,
+            d = diagnose(aircraft, est, val, root=REPO, out=None, workers=workers, seed=diagnose_seed,
                          log=lines.append)
             result["diagnose_s"] = time.perf_counter() - start
             result["report"] = _plain(d.report)

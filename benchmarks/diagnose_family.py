@@ -1,7 +1,8 @@
 """The wide hidden-effect family of the diagnosis: hit rates per kind.
 
 Measures, never passes or fails. ``--draws`` effects are drawn (seeded) from
-:data:`harness.hidden_effects.FAMILY`, plus ``--nulls`` cases with no effect and
+:data:`harness.hidden_effects.FAMILY` (``--aircraft ares``: ``ARES_FAMILY``, records from the
+multistep and multisine identification scripts), plus ``--nulls`` cases with no effect and
 ``--foreign`` cases of an effect outside the library (a periodic pitching moment).
 For each case the truth is built into a scratch copy of the repository, an
 estimation record (Mach 1.35 script) and a validation record (Mach 2 script)
@@ -21,6 +22,7 @@ Cases run in parallel over ``--jobs`` processes, each diagnosis with one worker.
 Usage::
 
     python benchmarks/diagnose_family.py [--draws 24] [--nulls 3] [--foreign 3] [--seed 2026] [--jobs 2]
+                                         [--aircraft eftv|ares]
                                          [--json out/benchmarks/diagnose_family.json]
 """
 
@@ -38,25 +40,29 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from _truth import code_version, grade, run_case  # noqa: E402
 
-from harness.hidden_effects import FAMILY, draw  # noqa: E402
+from harness.hidden_effects import ARES_CONTROLS, ARES_FAMILY, FAMILY, draw  # noqa: E402
+
+# aircraft -> (family, controls a control effect is drawn on)
+FAMILY_OF = {"eftv": (FAMILY, ("elevator", "aileron")), "ares": (ARES_FAMILY, ARES_CONTROLS)}
 
 
-def build_cases(draws, nulls, foreign, seed):
-    """The cases: (label, effect or None, estimation seed, validation seed); all seeded from ``seed``."""
+def build_cases(draws, nulls, foreign, seed, aircraft="eftv"):
+    """The cases: (label, effect or None, estimation seed, validation seed, aircraft); all seeded from ``seed``."""
+    family, controls = FAMILY_OF[aircraft]
     rng = np.random.default_rng(seed)
     cases = []
     for i in range(draws):
-        cases.append(("family", draw(rng)))
+        cases.append(("family", draw(rng, controls=controls, family=family)))
     for i in range(foreign):
         cases.append(("foreign", draw(rng, kinds=["periodic_moment"])))
     for i in range(nulls):
         cases.append(("null", None))
-    return [(label, effect, 100 + 2 * i, 101 + 2 * i) for i, (label, effect) in enumerate(cases)]
+    return [(label, effect, 100 + 2 * i, 101 + 2 * i, aircraft) for i, (label, effect) in enumerate(cases)]
 
 
 def _one(args):
-    label, effect, s1, s2 = args
-    result = run_case(effect, s1, s2, workers=1)
+    label, effect, s1, s2, aircraft = args
+    result = run_case(effect, s1, s2, workers=1, aircraft=aircraft)
     result["label"] = label
     if result["report"] is not None:
         result["grade"] = grade(effect, result["report"])
@@ -80,8 +86,8 @@ def _yn(flag):
     return "yes" if flag else "NO"
 
 
-def table(results):
-    """Text table of the cases and the hit rates per kind."""
+def table(results, family=FAMILY):
+    """Text table of the cases and the hit rates per kind (of ``family``)."""
     rows = [f"{'#':>2} {'drawn effect':<44} {'said':<34} {'kind':<4} {'term':<4} {'est (z)':<22} "
             f"{'gain (excited: cut %)':<32} {'hit':<3}"]
     per_kind = defaultdict(lambda: defaultdict(int))
@@ -112,13 +118,13 @@ def table(results):
     rows.append("")
     rows.append(f"{'kind':<22} {'n':>3} {'kind':>5} {'term':>5} {'3 std':>6} {'gain':>5} {'hit':>5}")
     total = defaultdict(int)
-    for kind in list(FAMILY) + ["foreign", "null"]:
+    for kind in list(family) + ["foreign", "null"]:
         s = per_kind.get(kind)
         if not s:
             continue
         rows.append(f"{kind:<22} {s['n']:>3} {s['kind_ok']:>5} {s['term_ok']:>5} {s['within_3std']:>6} "
                     f"{s['gain_ok']:>5} {s['hit']:>5}")
-        if kind in FAMILY:
+        if kind in family:
             for k, v in s.items():
                 total[k] += v
     if total:
@@ -171,6 +177,8 @@ def main(argv=None):
     parser.add_argument("--nulls", type=int, default=3, help="cases with no effect")
     parser.add_argument("--foreign", type=int, default=3, help="cases with an effect outside the library")
     parser.add_argument("--seed", type=int, default=2026, help="seed of the draws")
+    parser.add_argument("--aircraft", choices=sorted(FAMILY_OF), default="eftv",
+                        help="vehicle and its family (ares: multistep estimation, multisine validation)")
     parser.add_argument("--jobs", type=int, default=2, help="cases run in parallel")
     parser.add_argument("--json", help="write the cases and grades here")
     parser.add_argument("--from-json", help="re-grade and print the cases of an earlier --json file (no runs)")
@@ -184,24 +192,24 @@ def main(argv=None):
             if r.get("report") is not None:
                 r["grade"] = grade(HiddenEffect(**r["effect"]) if r["effect"] else None, r["report"])
         print(f"code: {saved.get('code', 'unknown')} (re-graded from {args.from_json})")
-        print(table(results))
+        print(table(results, FAMILY_OF[saved.get("aircraft", "eftv")][0]))
         print("\nFailures:\n" + (failures(results) or "none"))
         return 0
 
-    cases = build_cases(args.draws, args.nulls, args.foreign, args.seed)
+    cases = build_cases(args.draws, args.nulls, args.foreign, args.seed, args.aircraft)
     version = code_version()
     print(f"code: {version}")
-    print(f"{len(cases)} cases (draw seed {args.seed}), {args.jobs} in parallel, one worker in each diagnosis")
+    print(f"{args.aircraft}: {len(cases)} cases (draw seed {args.seed}), {args.jobs} in parallel, one worker in each diagnosis")
     start = time.perf_counter()
     with ProcessPoolExecutor(args.jobs) as pool:
         results = list(pool.map(_one, cases))
     wall = time.perf_counter() - start
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps({"code": version, "seed": args.seed, "wall_s": wall, "cases": results}, indent=1,
+        Path(args.json).write_text(json.dumps({"code": version, "aircraft": args.aircraft, "seed": args.seed, "wall_s": wall, "cases": results}, indent=1,
                                               default=str))
         print(f"wrote {args.json}")
-    print(table(results))
+    print(table(results, FAMILY_OF[args.aircraft][0]))
     times = [r["diagnose_s"] for r in results if "diagnose_s" in r]
     print(f"\nwall {wall:.0f} s for {len(cases)} cases; diagnose {np.median(times):.1f} s median, "
           f"{max(times):.1f} s max (one worker)")
