@@ -8,7 +8,9 @@ from harness.diagnose.coefficients import (COEFFICIENTS, STATE_COLUMNS, MassProp
 from harness.diagnose.hypotheses import Evidence
 from harness.diagnose.reconstruct import model_gravity_mps2, reconstruct_angles
 from harness.diagnose.signals import derivative, noise_std, smooth
-from harness.ident.terms import TermLibrary
+from harness.ident.terms import BASE_TERMS, TermLibrary
+
+MACH_SPAN_MIN = 0.05  # Mach range of a record below which the library has no Mach terms
 
 
 def _filter_weights(rate_hz, n):
@@ -87,7 +89,12 @@ def build_evidence(data, rate_hz, model, controls, inputs=None, g_mps2=None):
                                 other=raw_nominal[["CX_other", "CY_other", "CZ_other"]].to_numpy())
     gain = np.sqrt(np.sum(_filter_weights(rate_hz, len(data)) ** 2))
     scale = np.array([max(noise_std(raw[c] - raw_nominal[c]) * gain, 1e-12) for c in COEFFICIENTS])
-    library = TermLibrary(controls=tuple(controls))
+    # Mach terms only where the record's Mach number varies: at a near-constant Mach (ARES: 0.707-0.710)
+    # "mach" is the bias and "mach_alpha" is alpha times a constant, and the stepwise regression would
+    # name a Cm_alpha change a Mach-alpha one
+    mach_span = float(np.ptp(data["mach"].to_numpy(float)))
+    library = TermLibrary(terms=[t for t in BASE_TERMS if mach_span >= MACH_SPAN_MIN or t not in ("mach", "mach_alpha")],
+                          controls=tuple(controls))
     terms = filtered(library.fit_transform(library_inputs(data, states, controls, rate_hz, span, chord)))
     evidence = Evidence(
         residual=residual,
