@@ -12,7 +12,7 @@
     <filecreationdate>2026-12-13</filecreationdate>
     <version>0.1</version>
     <description>HEXAFLY-INT EFTV glider below Mach 2: CFD-anchored aero tables, two elevons (symmetric =
-      elevator, differential = aileron), 40 Hz sensors with seeded noise, LQI with integral action and an
+      elevator, differential = aileron), sensors with seeded noise (120 Hz, recorded at 40 Hz), LQI with integral action and an
       additive parameter-identification excitation layer.</description>
     <license licenseName="LGPL-2.1-or-later"/>
     <reference refID="GALEMBECK" author="L. Galembeck et al." title="High-Speed system modelling, simulating and

@@ -30,11 +30,11 @@ def register(subparsers):
     parser.add_argument("--alpha", type=_alpha, default=0.01,
                         help="false-alarm rate of the tests (default 0.01: a nominal record gets a cause at most 1 %% "
                              "of the time)")
-    parser.add_argument("--mismatch-test", choices=("replay", "union"), default="replay",
-                        help="replay: the mismatch is the replay floor test's (default); union: the replay test or the "
-                             "equation-error screen, each at half the level (more sensitive; holds its false-alarm rate "
-                             "only where equation error is unbiased on nominal records: check with "
-                             "benchmarks/diagnose_null.py)")
+    parser.add_argument("--mismatch-test", choices=("replay", "union"), default="union",
+                        help="union (default): the replay floor test, or the equation-error screen confirmed by the "
+                             "replay of one of its candidates, each at half the level; replay: the replay floor test "
+                             "alone (blind to most damping and control-power changes). Rates measured by "
+                             "benchmarks/diagnose_null.py")
     parser.add_argument("--quiet", action="store_true", help="no stage progress on stderr")
     parser.set_defaults(func=main)
 

@@ -12,12 +12,14 @@ the replay restarts from the measured states every few seconds, so their residua
 an uncertain floor. Equation error measures the same effects directly in the moment coefficients.
 With ``mismatch_test="union"`` (:func:`harness.diagnose.pipeline.diagnose`) the mismatch of the record
 is decided by two tests, each at half the stated level (Bonferroni,
-:meth:`harness.diagnose.significance.TestLevel.split`), and is significant when either rejects
-(:func:`combine`): the replay floor test above (Holm over the channels), and the equation-error screen
-of the candidate causes (:func:`harness.diagnose.hypotheses.propose`, each candidate's parameter
-against zero on coloured-residual bounds, Holm over the candidates). That holds the stated level only
-where equation error is unbiased on records of the nominal model, which the EFTV's are not; the
-default is the replay test alone.
+:meth:`harness.diagnose.significance.TestLevel.split`), and is significant when either rejects: the
+replay floor test above (Holm over the channels), or the equation-error screen of the candidate causes
+(:func:`harness.diagnose.hypotheses.propose`, each candidate's parameter against zero on
+coloured-residual bounds, Holm over the candidates) *confirmed by the replay*: some screened candidate's
+likelihood ratio on the replayed outputs passes at the level in the first selection step
+(:func:`combine`, then :func:`confirm`). The second path needs both tests to reject, so its
+false-alarm rate is at most the screen's (half the level) even where equation error is biased on
+records of the nominal model: a bias of the coefficients alone is not called a mismatch.
 """
 
 import dataclasses
@@ -31,7 +33,7 @@ from harness.diagnose.simulate import replay_floor
 from harness.diagnose.variant import CausesReplay
 from harness.ident.metrics import theil_u
 
-__all__ = ["Mismatch", "replay_nominal", "combine", "floor_of", "channel_table"]
+__all__ = ["Mismatch", "replay_nominal", "combine", "confirm", "floor_of", "channel_table"]
 
 
 @dataclass
@@ -56,7 +58,8 @@ class Mismatch:
         Some channel's replay residual is above its floor at ``level`` (Holm over the channels).
     equation_error : dict, optional
         The equation-error test (:func:`combine`): ``significant``, ``level``, ``candidates`` (how many
-        passed the screen), ``best`` (key, z, p_value of the strongest) .
+        passed the screen), ``best`` (key, z, p_value of the strongest), and after :func:`confirm`
+        ``confirmed`` (some screened candidate's replay likelihood ratio passed).
     stated : harness.diagnose.significance.TestLevel, optional
         The stated level the two tests share.
     """
@@ -79,7 +82,9 @@ class Mismatch:
         return (f"the mismatch is significant when either of two tests rejects, each at half the stated level "
                 f"(Bonferroni, false-alarm rate {self.stated.text()} in all): {replay}; or the equation-error "
                 f"screen, some candidate cause's parameter differing from zero on coloured-residual bounds at "
-                f"{self.equation_error['level']:.3g} (two-sided, Holm over the candidates)")
+                f"{self.equation_error['level']:.3g} (two-sided, Holm over the candidates) that the replayed "
+                f"outputs confirm (some screened candidate's likelihood ratio significant in the first selection "
+                f"step)")
 
 
 def floor_of(simulator, data, channels, documented, seed, base=None):
@@ -137,3 +142,24 @@ def combine(mismatch, candidates, stated):
                                                          "p_value": float(best.p_value)}}
     return dataclasses.replace(mismatch, significant=bool(mismatch.replay_significant or candidates.screened),
                                equation_error=equation_error, stated=stated)
+
+
+def confirm(mismatch, selection):
+    """The union's decision once the selection has flown the screened candidates.
+
+    The equation-error screen makes the record mismatched only when the replayed outputs confirm one of
+    its candidates (a likelihood ratio that passed in the first selection step,
+    :func:`harness.diagnose.selection.select`); a replay test that rejected stands alone.
+
+    Returns
+    -------
+    Mismatch
+        ``mismatch`` itself for the replay test alone, else a copy with ``significant`` decided and
+        ``equation_error["confirmed"]`` set.
+    """
+    if mismatch.equation_error is None:
+        return mismatch
+    confirmed = bool(selection.steps) and any(t["passed"] for t in selection.steps[0])
+    equation_error = dict(mismatch.equation_error, confirmed=confirmed)
+    significant = bool(mismatch.replay_significant or (equation_error["significant"] and confirmed))
+    return dataclasses.replace(mismatch, significant=significant, equation_error=equation_error)

@@ -20,13 +20,11 @@ Every decision is a statistical test at the stated false-alarm rate ``alpha``
 (:mod:`harness.diagnose.significance`). The mismatch of the record is significant when the replay
 floor test (Holm over the channels) rejects at ``alpha`` (``mismatch_test="replay"``, the default), or,
 with ``mismatch_test="union"``, when the replay test or the equation-error screen of the candidates
-(Holm over the candidates) rejects, each at ``alpha / 2`` (Bonferroni), so that a record of the nominal
-model is called mismatched, and can get a cause, at most at rate ``alpha``. The union is far more
-sensitive to damping and effectiveness changes, but it holds its rate only where equation error is
-unbiased on records of the nominal model: on the EFTV it is not (the surfaces are point-sampled at a
-fixed phase of the control law's 3-frame steps, which equation error reads as an aileron
-effectiveness of about -1.6 %, z 8-11; benchmarks/diagnose_null.py: 4 false causes in 20 null
-records with the union), so the replay test alone is the default. Given a mismatch, a screened
+(Holm over the candidates) rejects, each at ``alpha / 2`` (Bonferroni), the screen counting only when
+the replayed outputs confirm one of its candidates (:func:`harness.diagnose.mismatch.confirm`), so that
+a record of the nominal model is called mismatched, and can get a cause, at most at rate ``alpha``.
+The union is far more sensitive to damping and effectiveness changes, which the replay floor test
+misses because every replay segment restarts from measured states. Given a mismatch, a screened
 candidate enters when the replayed outputs confirm it (likelihood ratio at ``alpha``, Holm over the
 step's candidates); the chosen causes must take the same values in both halves of the record
 (Wald at ``alpha``) and output error must tell each parameter from zero (Holm at ``alpha``), else the
@@ -44,7 +42,7 @@ from harness.diagnose.derivatives import compare_derivatives
 from harness.diagnose.evidence import gather_evidence
 from harness.diagnose.gain import measure_gain
 from harness.diagnose.hypotheses import propose
-from harness.diagnose.mismatch import combine, replay_nominal
+from harness.diagnose.mismatch import combine, confirm, replay_nominal
 from harness.diagnose.records import read_records
 from harness.diagnose.refine import Refinement, refine
 from harness.diagnose.report import build_report, check_out, summary_lines, write_outputs
@@ -81,7 +79,7 @@ MISMATCH_TESTS = ("replay", "union")
 
 
 def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2, seed=0, log=print,
-             alpha=DEFAULT_ALPHA, mismatch_test="replay"):
+             alpha=DEFAULT_ALPHA, mismatch_test="union"):
     """Run the whole pipeline; write report.json, report.html and the extended model into ``out``.
 
     Nothing is written to ``out`` unless the whole diagnosis succeeds (a temporary folder beside it
@@ -113,6 +111,7 @@ def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2
                                 f"equation error {'yes' if candidates.screened else 'no'})"
                                 if mismatch_test == "union" else " (replay test)"))
     selection = select(candidates, mismatch, records, checks, level, log=log)  # nothing without a mismatch
+    mismatch = confirm(mismatch, selection)  # the union: a screen the replay does not confirm is no mismatch
     step("selection", ", ".join(c.label for c in selection.causes) or "no cause")
     refinement, gain = Refinement([], "none"), None
     if selection.causes:

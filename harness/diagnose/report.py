@@ -149,8 +149,9 @@ def build_report(records, checks, mismatch, candidates, selection, refinement, g
         "validation_record": records.validation_name,
         "test_level": {"alpha": level.alpha,
                        "applies_to": ("the mismatch of the record: the replay floor test (Holm over the channels) "
-                                      + ("or the equation-error screen of the candidates (Holm over the candidates), "
-                                         "each at half the level (Bonferroni)" if mismatch.equation_error is not None
+                                      + ("or the equation-error screen of the candidates (Holm over the candidates) "
+                                         "confirmed by the replay of one of them, each at half the level (Bonferroni)"
+                                         if mismatch.equation_error is not None
                                          else "at the level (the equation-error screen proposes candidates only)")
                                       + "; a cause is looked for only when the mismatch is significant, and each "
                                         "selection step, the split-record consistency test and the output-error term "
@@ -201,7 +202,14 @@ def build_report(records, checks, mismatch, candidates, selection, refinement, g
         report["notes"].append("output error could not tell from zero: " + ", ".join(
             f"{d['name']} ({d['value']:.3g} +- {d['std']:.2g}, p = {d['p_value']:.2g})" for d in refinement.dropped_terms))
     if not significant:
-        report["notes"].append("no significant mismatch between the nominal model and the record: nothing proposed")
+        ee = mismatch.equation_error or {}
+        if ee.get("significant") and not ee.get("confirmed", True):
+            report["notes"].append(f"no significant mismatch between the nominal model and the record: the "
+                                   f"equation-error screen passed {ee['candidates']} candidate(s) (strongest "
+                                   f"{ee['best']['key']}, z = {ee['best']['z']:.1f}) but the replayed outputs "
+                                   f"confirmed none")
+        else:
+            report["notes"].append("no significant mismatch between the nominal model and the record: nothing proposed")
         report["detectability"] = _detectability(candidates, records, candidates.level)
         return _stamp(report)
     if not named:

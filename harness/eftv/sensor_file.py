@@ -3,8 +3,10 @@
 Run ``python -m harness.eftv.sensor_file``. Each sensor output (SI, in
 ``systems/sensors/<column>``) is ``scale * truth + bias + noise-gain * sigma * n``
 with ``n`` a unit Gaussian drawn by a JSBSim <sensor> (seeded through its
-``randomseed`` property), sampled every 3 frames (40 Hz at dt = 1/120 s; the
-paper asks for at least 25 Hz). ``sigma``, ``bias`` and ``scale`` are properties
+``randomseed`` property), sampled every frame (120 Hz at dt = 1/120 s) for the
+flight computer, whose laws run every frame too; the flight record takes every third
+sample (40 Hz; the paper asks for at least 25 Hz), as telemetry decimates a faster
+bus. ``sigma``, ``bias`` and ``scale`` are properties
 (``systems/sensors/sigma/<column>`` ...), so a script or sweep can set them.
 The noise levels are ESTIMATES typical of a MEMS/FOG inertial unit, a GPS
 receiver and a flush air-data system; they are listed in :data:`SENSORS`.
@@ -16,7 +18,12 @@ from harness import generated
 from harness.paths import PACKAGE_ROOT
 from harness.units import FT_TO_M, PSF_TO_PA
 
-EXECRATE = 3  # frames per sample: 120 Hz / 3 = 40 Hz
+# Frames per sensor sample. Every frame: with the sensors (and so the law's commands) stepping every 3
+# frames, the 40 Hz record point-sampled the elevons at one fixed phase of their response to each
+# command step, and equation error read that aliasing as an aileron effectiveness 1.5 % low (z -8 on
+# every null record; benchmarks/ee_null_bias.py). Sampled every frame and recorded every third, the bias
+# is gone (-0.0009, z -0.35, 3 records).
+EXECRATE = 1
 
 # When the FCS runs, JSBSim has already propagated the state of this frame (rates, attitudes, position,
 # GPS velocity are current) but not yet recomputed the auxiliary values and the forces (alpha, beta, Mach,
@@ -126,8 +133,9 @@ def text():
   hand edits to this file are welcome: the generator will not overwrite an edited file).
 
   Inputs   the true states (JSBSim properties named in each comment)
-  Outputs  systems/sensors/<column>, SI, sampled every {EXECRATE} frames (40 Hz at dt = 1/120 s;
-           GALEMBECK asks for at least 25 Hz): ax ay az (specific force at the nominal CG, body axes,
+  Outputs  systems/sensors/<column>, SI, sampled every frame (120 Hz at dt = 1/120 s) for the
+           flight computer; flight records take every third sample (40 Hz, GALEMBECK asks for at
+           least 25 Hz): ax ay az (specific force at the nominal CG, body axes,
            about -9.8 m/s2 on z in level flight), p q r, phi theta psi, GPS position and velocity,
            Mach, V, alpha, beta, qbar, elevon positions.
   Settings systems/sensors/noise-gain (0 switches all noise off), and per column
@@ -142,7 +150,7 @@ def text():
        (see harness/eftv/sensor_file.py), so that all channels of a sample describe the same instant -->
   <channel name="sensor-alignment">{alignment}
   </channel>
-  <channel name="sensors" execrate="{EXECRATE}">{body}
+  <channel name="sensors"{f' execrate="{EXECRATE}"' if EXECRATE > 1 else ""}>{body}
   </channel>
 </system>
 """
