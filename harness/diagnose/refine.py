@@ -31,6 +31,14 @@ from harness.ident.output_error import OutputError
 __all__ = ["Refinement", "refine", "MAX_LAG_S"]
 
 MAX_LAG_S = 5.0  # residual autocorrelation kept to 5 s in the coloured bounds
+# Output error flies segments of 2 s, not the replay's 5 s. Each segment is driven by measured surface
+# positions and starts from measured states, both noisy; a lightly damped mode integrates that noise, and
+# more damping shrinks the response to it, so over long segments output error buys a smaller residual with
+# a larger damping (errors in variables). Measured on an EFTV roll-damping record (Cl:phat -0.0316 drawn,
+# equation error -0.0307 +- 0.0031): the det R minimum lay near -0.11 with 5 s segments, between -0.03 and
+# -0.06 with 2 s. For t short against the mode's time constant the noise response grows with t whatever
+# the damping, while the damping's own effect on the response stays.
+OE_SEGMENT_S = 2.0
 MAX_ITER = 8
 TOL_COST = 1e-4  # FVSysID's stop: relative change of the cost (det R) between iterations ...
 TOL_STD = 0.1  # ... with a last step below a tenth of every bound (a long record's optimum is sharper)
@@ -78,7 +86,7 @@ def _output_error(records, checks, causes, workers, executor=None, sensitivities
     (else one of ``workers`` processes is started and shut down here); ``sensitivities``: those at
     the start values when already at hand (a refit from a previous optimum).
     """
-    sim = CausesReplay(records, causes, records.estimation, checks.states_estimation)
+    sim = CausesReplay(records, causes, records.estimation, checks.states_estimation, segment_s=OE_SEGMENT_S)
     theta0 = np.array([v for c in causes for v in c.values.values()], dtype=float)
     own = executor is None and workers and workers > 1 and len(theta0) > 1
     if own:
@@ -111,13 +119,14 @@ def _tests(causes, level):
 def refine(selection, mismatch, records, checks, level, workers=2, log=lambda line: None):
     """Output error on the selected causes; parameters not significant at ``level`` are dropped.
 
-    The result's ``after`` is the estimation record's channel table with the refined causes, tested
-    against the same floors as the nominal model (:func:`harness.diagnose.mismatch.channel_table`).
+    The result's ``after`` is the estimation record's channel table with the refined causes, replayed
+    in the nominal replay's segments and tested against the same floors as the nominal model
+    (:func:`harness.diagnose.mismatch.channel_table`); the fit itself flies :data:`OE_SEGMENT_S`.
     """
     result = _refine(selection, records, checks, level, workers, log)
     if result.causes:
         try:
-            if result.replayed is None:  # the fit's own replay at its estimate is used when there is one
+            if result.replayed is None:  # the replay of the floor's segments at the estimate
                 result.replayed = CausesReplay(records, result.causes, records.estimation,
                                                checks.states_estimation)([v for c in result.causes
                                                                           for v in c.values.values()])
@@ -165,8 +174,8 @@ def _refine_on(causes, records, checks, level, workers, log, executor):
             return Refinement(causes, "equation error (output error failed)", dropped, failures)
         method = f"output error ({oe.n_iter_} iterations, converged {bool(oe.converged_)})"
         rows, p, significant = _tests(refined, level)
-        if all(significant) or attempt == 1:  # oe.y_: the replay at oe.theta_, the refined causes' values
-            return Refinement(refined, method, dropped, failures, replayed=np.array(oe.y_, dtype=float))
+        if all(significant) or attempt == 1:  # the floor's segments differ from the fit's: replayed anew in refine
+            return Refinement(refined, method, dropped, failures)
         keep = {}
         for (i, name, value, std), pv, ok in zip(rows, p, significant):
             if ok:
