@@ -11,7 +11,7 @@ from types import SimpleNamespace
 import numpy as np
 from scipy import stats
 
-from harness.diagnose.mismatch import Mismatch, combine
+from harness.diagnose.mismatch import Mismatch, combine, confirm
 from harness.diagnose.selection import split_consistency
 from harness.diagnose.significance import TestLevel, wald_test
 
@@ -31,14 +31,14 @@ def test_wald_test_rejects_at_its_level_under_the_null():
 
 def _evidence(residual, rate_hz=40.0):
     """The parts of Evidence the split-record test reads (weights 1: residuals already in noise units)."""
-    return SimpleNamespace(residual=residual, weights=np.ones(residual.shape[1]), rate_hz=rate_hz)
+    return SimpleNamespace(residual=residual, weights=np.ones(residual.shape[1]), rate_hz=rate_hz, angle_noise=None)
 
 
 def _cause(regressor, j=4):
     """One parameter acting on coefficient j (Cm) through ``regressor``."""
     s = np.zeros((len(regressor), 6, 1))
     s[:, j, 0] = regressor
-    return SimpleNamespace(sensitivities=s, params=["theta"])
+    return SimpleNamespace(sensitivities=s, params=["theta"], noise_design=[])
 
 
 def _regressor(rng, n):
@@ -84,6 +84,26 @@ def test_mismatch_is_the_union_of_the_two_tests_at_half_the_level_each():
     assert loud.significant and not loud.replay_significant
     assert loud.equation_error["best"]["key"] == "aero:Cm:qhat"
     assert "0.5 %" in loud.test_text() and "1 %" in loud.test_text()
+
+
+def test_a_screen_the_replay_does_not_confirm_is_no_mismatch():
+    """The screen's path needs the replay's likelihood ratio too: a record is mismatched on it only when
+    some screened candidate passed in the first selection step; a replay floor test that rejected stands."""
+    stated = TestLevel(0.01)
+    best = SimpleNamespace(key="control_effectiveness:aileron", z=8.0, p_value=1e-15)
+    screen = SimpleNamespace(level=stated.split(2), screened=[best])
+    replay = Mismatch(np.zeros((3, 1)), np.ones(1), {}, False, stated.split(2), replay_significant=False)
+    loud = combine(replay, screen, stated)
+    refused_by_replay = SimpleNamespace(steps=[[{"passed": False}, {"passed": False}]])
+    confirmed = SimpleNamespace(steps=[[{"passed": False}, {"passed": True}], [{"passed": False}]])
+    assert not confirm(loud, refused_by_replay).significant
+    assert confirm(loud, refused_by_replay).equation_error["confirmed"] is False
+    assert confirm(loud, confirmed).significant
+    assert not confirm(loud, SimpleNamespace(steps=[])).significant  # nothing flown: nothing confirmed
+    replay_rejects = Mismatch(np.zeros((3, 1)), np.ones(1), {}, True, stated.split(2), replay_significant=True)
+    assert confirm(combine(replay_rejects, screen, stated), refused_by_replay).significant
+    alone = Mismatch(np.zeros((3, 1)), np.ones(1), {}, True, stated, replay_significant=True)
+    assert confirm(alone, refused_by_replay) is alone  # the replay test alone: nothing to confirm
 
 
 def _air_data(rng, n=4000, bias=0.0, scale=1.0):

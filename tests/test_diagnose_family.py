@@ -31,16 +31,9 @@ GAIN_MIN_PCT = 70.0  # validation RMS cut on every excited channel
 # Kinds the pipeline misses today at the default seed, measured on the merged code (issue 11 stays open on
 # them). They are not run in `make test` (each costs a diagnosis); benchmarks/diagnose_family.py draws them all.
 KNOWN_MISSES = {
-    # measured on main after the decision rework, with the default mismatch test (the replay's; see
-    # harness.diagnose.pipeline: the union with the equation-error screen names false causes on EFTV null
-    # records). Cl_beta and Cn_beta are out of the EFTV family (harness.testing.truth.EFTV_UNRESOLVED).
-    "aileron_effectiveness": "not significant: the replay floor test at 1 % does not see a 0.908 aileron factor "
-                             "(the equation-error screen does; with --mismatch-test union it is found)",
-    "elevator_delay": "not significant in the replay floor test at the drawn 11.3 ms",
-    "elevator_effectiveness": "a 1.31 factor named as the library term Cm:elevator (-0.0371 +- 0.0004 per rad), "
-                              "not as the elevator's effectiveness",
-    "roll_damping": "not significant in the replay floor test (Cl:phat -0.032 drawn)",
-    "yaw_damping": "not significant: the EFTV has no rudder, Cnr is resolved to 157 % (1 sigma) only",
+    # measured on main with the union mismatch test (the default), output error on 2 s segments, the
+    # surfaces' measurement noise compensated in equation error. Cl_beta and Cn_beta are out of the EFTV
+    # family (harness.testing.truth.EFTV_UNRESOLVED).
 }
 
 
@@ -96,17 +89,10 @@ def test_hidden_effect_is_found(repo_root, tmp_path, kind):
     assert stdout.count("\n") >= 3  # the printed summary: mismatch, cause, gain, files
 
 
-# A nominal record should also be called not significant; today the equation-error screen rejects on it (a
-# false alarm, not a false cause: the replay confirms nothing and the report says "unexplained")
-NULL_FALSE_ALARM = ("false alarm of the equation-error screen on a nominal record: the aileron's effectiveness "
-                    "-1.6 % at z = 8.8 (a bias of the evidence); no cause is named")
-
-
 def test_no_effect_no_cause(repo_root, tmp_path):
     report, _, _ = diagnose_truth(repo_root, tmp_path, None, seed=int(SEED % 9973))
+    assert not report["mismatch"]["significant"], report["mismatch"]
     assert report["cause"] is None and report["extension"] is None and report["gain"] is None
-    if report["mismatch"]["significant"]:
-        pytest.xfail(NULL_FALSE_ALARM)
 
 
 def test_foreign_effect_gets_no_confident_wrong_cause(repo_root, tmp_path):

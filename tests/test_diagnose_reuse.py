@@ -10,7 +10,7 @@ from harness.diagnose.cause import Cause
 from harness.diagnose.checks import run_checks
 from harness.diagnose.mismatch import floor_of
 from harness.diagnose.records import read_records
-from harness.diagnose.refine import _output_error
+from harness.diagnose.refine import OE_SEGMENT_S, _output_error
 from harness.diagnose.variant import CausesReplay
 
 DATA = ("data", "eftv_hidden_effect")
@@ -46,7 +46,8 @@ def test_output_errors_replay_at_its_estimate_is_the_refined_causes_replay(short
     refined, oe = _output_error(short_records, short_checks, start, workers=1)
     theta = [v for c in refined for v in c.values.values()]
     assert np.array_equal(theta, oe.theta_)
-    flown = CausesReplay(short_records, refined, data, states)(theta)  # an independent replay, variant written anew
+    # an independent replay, variant written anew, in the fit's segments
+    flown = CausesReplay(short_records, refined, data, states, segment_s=OE_SEGMENT_S)(theta)
     assert np.array_equal(flown, oe.y_)
 
 

@@ -12,7 +12,7 @@ from harness.diagnose.reconstruct import model_gravity_mps2, reconstruct_angles
 from harness.diagnose.signals import CUTOFF_HZ, derivative, noise_std, smooth
 from harness.ident.terms import BASE_TERMS, TermLibrary
 
-__all__ = ["Evidence", "build_evidence", "gather_evidence", "interior", "angle_noise"]
+__all__ = ["Evidence", "build_evidence", "gather_evidence", "interior", "angle_noise", "surface_noise"]
 
 MACH_SPAN_MIN = 0.05  # Mach range of a record below which the library has no Mach terms
 # Samples this close to either end of the record are left out of the evidence: there the zero-phase
@@ -60,7 +60,9 @@ class Evidence:
         ``e`` of the reconstructed angle the model was evaluated at, filtered like the regressors
         (``E[(He)^2]``), unfiltered (``E[e^2]``) and their product (``E[e He]``), from
         :func:`angle_noise`; the fits remove the bias this error puts into them (errors in the
-        variables, see :func:`harness.diagnose.hypotheses.fit`).
+        variables, see :func:`harness.diagnose.hypotheses.fit`). It also holds, under each surface's record
+        column (``"aileron_rad"`` ...), the same mean squares of the surface's measurement noise
+        (:func:`surface_noise`), which enters the model evaluation and the control regressors alike.
     """
 
     residual: np.ndarray
@@ -96,6 +98,36 @@ def _filter_weights(rate_hz, n):
     impulse = np.zeros(min(n, 201))
     impulse[len(impulse) // 2] = 1.0
     return smooth(impulse, rate_hz)
+
+
+def surface_noise(data, rate_hz, controls, documented=None):
+    """Mean squares [rad^2] of each surface position's measurement noise, as :func:`angle_noise` gives them.
+
+    The model is evaluated at the measured positions and the control regressors are the measured
+    positions, both filtered: a pick-off's noise ``n`` puts ``-dC/ddelta H n`` into the residual and
+    ``dC/ddelta H n`` into the regressor, and least squares reads that as lost effectiveness, the more so
+    where the surface moves little (measured on the EFTV: an aileron effectiveness of -0.158 +- 0.021 where
+    its sensitivity is below its median, -0.096 +- 0.0018 above, truth -0.092; noise-free one value). The
+    level is the documented one (``documented``) or the measured white level (third differences,
+    :func:`harness.diagnose.signals.noise_std`); white noise through the filter ``H`` of impulse response
+    ``h``: ``E[(Hn)^2] = sigma^2 sum h^2`` and ``E[n Hn] = sigma^2 h_0``.
+
+    Returns
+    -------
+    dict
+        ``{column: {"filtered", "raw", "cross"}}`` for each surface column in ``data``.
+    """
+    documented = documented or {}
+    weights = _filter_weights(rate_hz, len(data))
+    out = {}
+    for name in controls:
+        column = f"{name}_rad"
+        if column not in data.columns:
+            continue
+        sigma = documented[column][0] if column in documented else noise_std(data[column])
+        out[column] = {"filtered": float(sigma**2 * np.sum(weights**2)), "raw": float(sigma**2),
+                       "cross": float(sigma**2 * weights[len(weights) // 2])}
+    return out
 
 
 def library_inputs(data, states, controls, rate_hz, span_m, chord_m):
@@ -259,7 +291,7 @@ def build_evidence(data, rate_hz, model, controls, inputs=None, g_mps2=None, doc
         chord_m=chord,
         sensors={"alpha_rad": data["alpha_rad"].to_numpy(), "beta_rad": data["beta_rad"].to_numpy()},
         rate_hz=float(rate_hz),
-        angle_noise=noise_of_angles,
+        angle_noise={**noise_of_angles, **surface_noise(data, rate_hz, controls, documented)},
     )
     table = pd.concat([measured[list(COEFFICIENTS)].add_suffix("_measured"),
                        nominal[list(COEFFICIENTS)].add_suffix("_model")], axis=1)

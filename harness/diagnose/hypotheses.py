@@ -134,6 +134,16 @@ def _max_lag(evidence):
 NOISE_SHARE_MAX = 0.9  # the compensation removes at most this share of a regressor's power
 
 
+def _noise_jacobian(evidence, source):
+    """dC/d(source) [1/rad] (N, 6) of the model evaluation: a reconstructed angle's, or a surface's
+    (``"<control>_rad"``) whose measured position the model was evaluated at."""
+    if source == "alpha_rad":
+        return evidence.d_alpha
+    if source == "beta_rad":
+        return evidence.d_beta
+    return evidence.d_control[source[:-len("_rad")]]
+
+
 def noise_correction(hypothesis, evidence):
     """``(C2, C1)``: what the reconstructed angles' error adds, in expectation, to ``A'A`` and takes from
     ``A'z`` of the weighted fit (zero without a noise design or without :attr:`Evidence.angle_noise`)."""
@@ -146,7 +156,7 @@ def noise_correction(hypothesis, evidence):
             continue
         m2 = noise[angle]["filtered" if regressor == "filtered" else "raw"]
         m1 = noise[angle]["filtered" if regressor == "filtered" else "cross"]
-        jac = evidence.d_alpha if angle == "alpha_rad" else evidence.d_beta
+        jac = _noise_jacobian(evidence, angle)
         c2 += m2 * np.einsum("tjk,tjl,j->kl", d, d, w2)
         c1 += m1 * np.einsum("tjk,tj,j->k", d, jac, w2)
     return c2, c1
@@ -165,7 +175,7 @@ def compensation_scatter(hypothesis, evidence, theta):
         replicas = (noise.get(angle) or {}).get("replicas")
         if replicas is None or len(replicas["filtered"]) < 2 or replicas["filtered"].shape[1] != evidence.n:
             continue
-        jac = evidence.d_alpha if angle == "alpha_rad" else evidence.d_beta
+        jac = _noise_jacobian(evidence, angle)
         he, e = replicas["filtered"], replicas["raw"]
         second = he**2 if regressor == "filtered" else e**2
         first = he**2 if regressor == "filtered" else e * he
@@ -254,7 +264,8 @@ def physical_candidates(evidence, controls):
     out = []
     for name in controls:
         out.append(Hypothesis(Cause("control_effectiveness", {parameter_name("control_effectiveness", name): 0.0},
-                                    control=name), evidence.contribution[name][:, :, None]))
+                                    control=name), evidence.contribution[name][:, :, None],
+                              noise_design=[(f"{name}_rad", evidence.d_control[name][:, :, None], "filtered")]))
         out.append(Hypothesis(Cause("control_delay", {parameter_name("control_delay", name): 0.0}, control=name),
                               (-evidence.d_control[name] * evidence.control_rate[name][:, None])[:, :, None]))
     out.append(Hypothesis(Cause("cg_shift", {"cg_shift_x_m": 0.0}),
@@ -269,12 +280,15 @@ def physical_candidates(evidence, controls):
 
 
 def _term_noise(evidence, coefficient, term):
-    """Noise design of a library term: its derivative with respect to a reconstructed angle's error."""
+    """Noise design of a library term: its derivative with respect to a reconstructed angle's error or a
+    surface's measurement noise."""
     j = COEFFICIENTS.index(coefficient)
     terms = evidence.terms
     slope = {"alpha": ("alpha_rad", lambda: np.ones(evidence.n)), "beta": ("beta_rad", lambda: np.ones(evidence.n)),
              "alpha2": ("alpha_rad", lambda: 2.0 * terms["alpha"].to_numpy()),
              "mach_alpha": ("alpha_rad", lambda: terms["mach"].to_numpy())}
+    for control in evidence.d_control:  # a control's own term: its filtered measured position
+        slope[control] = (f"{control}_rad", lambda: np.ones(evidence.n))
     if term not in slope or (term in ("alpha2",) and "alpha" not in terms) or (term == "mach_alpha" and "mach" not in terms):
         return []
     angle, values = slope[term]

@@ -41,12 +41,13 @@ and the next confirmed candidate is tried. A mismatch whose candidates are all r
 
 import dataclasses
 from dataclasses import dataclass, field
+from types import SimpleNamespace
 
 import numpy as np
 from scipy import stats
 
 from harness.diagnose.check import kinematic_flow
-from harness.diagnose.hypotheses import MAX_LAG_S, joint_fit, propose
+from harness.diagnose.hypotheses import MAX_LAG_S, NOISE_SHARE_MAX, joint_fit, noise_correction, propose
 from harness.diagnose.significance import bic, effective_samples, holm, likelihood_ratio, wald_test
 from harness.diagnose.variant import replay_many
 from harness.ident.covariance import coloured_covariance
@@ -262,23 +263,61 @@ def kinematic_agreement(cause, data, rate_hz, level):
                     f"(two-sided, coloured-residual bound) with the cause's sign"}
 
 
-def _two_group_test(s, r, group, max_lag):
+def _grouped_noise(chosen, group):
+    """The chosen causes' noise designs (:attr:`Hypothesis.noise_design`) with their columns split like the
+    sensitivities by ``group``; designs of one noise source summed (one realisation acts on all)."""
+    widths = [h.sensitivities.shape[2] for h in chosen]
+    merged, offset = {}, 0
+    for h, width in zip(chosen, widths):
+        for source, d, regressor in h.noise_design:
+            full = merged.setdefault((source, regressor), np.zeros((d.shape[0], d.shape[1], sum(widths))))
+            full[:, :, offset:offset + width] += d
+        offset += width
+    return [(source, np.concatenate([d * (group == g)[:, None, :] for g in (0, 1)], axis=2), regressor)
+            for (source, regressor), d in merged.items()]
+
+
+def _two_group_test(s, r, group, max_lag, correction=None):
     """Each parameter's sensitivity split in two columns by ``group`` (n, k) of 0/1, fitted together by
     weighted least squares with their coloured-residual covariance; Wald test that the two values of
-    every parameter agree. Returns (values (2, k), stds (2, k), statistic, p-value)."""
+    every parameter agree. ``correction``: ``(C2, C1)`` of the errors in the regressors
+    (:func:`harness.diagnose.hypotheses.noise_correction`), removed as in the candidate fits. Returns
+    (values (2, k), stds (2, k), statistic, p-value)."""
     n, _, k = s.shape
     columns = np.concatenate([s * (group == g)[:, None, :] for g in (0, 1)], axis=2)  # (n, 6, 2k)
     a = columns.reshape(-1, 2 * k)
-    theta, *_ = np.linalg.lstsq(a, r.reshape(-1), rcond=None)
+    m = a.T @ a
+    c2, c1 = correction if correction is not None else (np.zeros((2 * k, 2 * k)), np.zeros(2 * k))
+    if np.any(c2) or np.any(c1):
+        share = float(np.max(np.real(np.linalg.eigvals(np.linalg.pinv(m) @ c2))))
+        if share > NOISE_SHARE_MAX:  # as the candidate fits: the noise never claims a regressor whole
+            c2, c1 = c2 * NOISE_SHARE_MAX / share, c1 * NOISE_SHARE_MAX / share
+        inverse = np.linalg.pinv(m - c2)
+        theta = inverse @ (a.T @ r.reshape(-1) + c1)
+    else:
+        inverse = np.linalg.pinv(m)
+        theta, *_ = np.linalg.lstsq(a, r.reshape(-1), rcond=None)
     after = r - columns @ theta
-    white = float(np.sum(after**2)) / max(1, after.size - 2 * k) * np.linalg.pinv(a.T @ a)
+    white = float(np.sum(after**2)) / max(1, after.size - 2 * k) * inverse
     cov = coloured_covariance(columns, after, max_lag=max_lag)
+    if np.any(c2):  # the compensated information matrix outside, as the candidate fits' bounds
+        cov = inverse @ (m @ cov @ m) @ inverse
     # never tighter than the white-noise bound (as the candidate screen's standard errors)
     grow = np.sqrt(np.maximum(np.diag(cov), np.diag(white)) / np.maximum(np.diag(cov), 1e-300))
     cov = cov * np.outer(grow, grow)
     contrast = np.hstack([-np.eye(k), np.eye(k)])
     statistic, p = wald_test(contrast @ theta, contrast @ cov @ contrast.T)
     return theta.reshape(2, k), np.sqrt(np.maximum(np.diag(cov), 0.0)).reshape(2, k), statistic, p
+
+
+SPLIT_WINDOW_S = 1.0
+
+
+def _local_rms(values, window):
+    """Centred running RMS of each column of ``values`` (n, k) over ``window`` samples."""
+    from scipy.ndimage import uniform_filter1d
+
+    return np.sqrt(uniform_filter1d(values**2, size=window, axis=0, mode="nearest"))
 
 
 def split_consistency(chosen, evidence, level):
@@ -315,10 +354,11 @@ def split_consistency(chosen, evidence, level):
     r = evidence.residual * w[None, :]
     n, _, k = s.shape
     max_lag = max(1, int(round(MAX_LAG_S * evidence.rate_hz)))
-    magnitude = np.sqrt(np.sum(s**2, axis=1))
+    magnitude = _local_rms(np.sqrt(np.sum(s**2, axis=1)), max(1, int(round(SPLIT_WINDOW_S * evidence.rate_hz))))
     large = (magnitude > np.median(magnitude, axis=0)[None, :]).astype(int)
     names = [p for h in chosen for p in h.params]
-    values, stds, statistic, p = _two_group_test(s, r, large, max_lag)
+    grouped = SimpleNamespace(k=2 * k, noise_design=_grouped_noise(chosen, large))
+    values, stds, statistic, p = _two_group_test(s, r, large, max_lag, noise_correction(grouped, evidence))
     out = {"magnitude": {"values": {name: [[float(values[g, j]), float(stds[g, j])] for g in (0, 1)]
                                     for j, name in enumerate(names)}, "statistic": statistic, "p_value": p}}
     out.update(dof=k, p_value=p, significant=bool(p < level.alpha),
