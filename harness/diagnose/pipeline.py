@@ -118,7 +118,7 @@ def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2
     if selection.causes:
         refinement = refine(selection, mismatch, records, checks, level, workers, log=log)
         step("output error", refinement.method)
-        if refinement.causes and not refinement.lack_of_fit:
+        if refinement.causes:  # with lack of fit too: the gain of what the causes explain (report "remaining")
             gain = measure_gain(refinement.causes, records, checks, level, seed)
             step("gain", gain.failure or "")
     try:  # a cross-check: its failure is said in the report, the diagnosis stands

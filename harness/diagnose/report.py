@@ -28,6 +28,7 @@ from harness.diagnose.coefficients import COEFFICIENTS  # noqa: E402
 from harness.diagnose.explain import residual_location  # noqa: E402
 from harness.diagnose.extend import write_variant  # noqa: E402
 from harness.diagnose.hypotheses import detectability  # noqa: E402
+from harness.diagnose.lack_of_fit import remaining_block  # noqa: E402
 from harness.errors import InputError  # noqa: E402
 
 __all__ = ["build_report", "write_outputs", "check_out", "summary_lines"]
@@ -226,6 +227,7 @@ def build_report(records, checks, mismatch, candidates, selection, refinement, g
                                     "why_not": why}
         if refinement.after:
             report["best_candidate"]["channels_after"] = _channels_block(refinement.after)
+        _remaining(report, records, mismatch, refinement, level, gain, named=False)  # what they explain in part
         report["notes"].append("significant mismatch that no cause of the library explains: see residual_location")
         report["detectability"] = _detectability(candidates, records, candidates.level)
         return _stamp(report)
@@ -256,11 +258,24 @@ def build_report(records, checks, mismatch, candidates, selection, refinement, g
     report["cause"] = dict(merged[0])
     report["cause"]["alternatives"] = _alternatives(selection, labels)
     report["channels_after"] = _channels_block(refinement.after)
+    _remaining(report, records, mismatch, refinement, level, None, named=True)
     if gain is not None:
         report["gain"] = gain.block
         if gain.failure:
             report["notes"].append(gain.failure)
     return _stamp(report)
+
+
+def _remaining(report, records, mismatch, refinement, level, gain, named):
+    """report["remaining"] (harness.diagnose.lack_of_fit): per channel what the refined causes leave; for causes
+    not named (lack of fit where they act) also their validation gain, there and not in report["gain"]."""
+    if not refinement.causes or refinement.replayed is None or refinement.after is None:
+        return
+    report["remaining"] = remaining_block(records.estimation, mismatch.replayed, refinement.replayed, records.channels,
+                                          mismatch.floor, level, refinement.acted,
+                                          _merge_aero([c.block() for c in refinement.causes]), named=named)
+    if gain is not None and gain.block is not None:
+        report["remaining"]["gain"] = gain.block
 
 
 def _merge_aero(blocks):
@@ -328,6 +343,8 @@ def summary_lines(report):
             lines.append(f"cause ({cause['kind']}): {cause['summary']}")
     elif report["unexplained"]:
         lines.append("cause: unexplained by the library; " + report["best_candidate"]["why_not"])
+    if report.get("remaining") and report["remaining"]["lack_of_fit"]:
+        lines.append("remaining: " + report["remaining"]["sentence"])
     else:
         lines.append("cause: none (nothing proposed)")
     if report["gain"]:
@@ -396,6 +413,15 @@ def _html(diagnosis):
                          [[k, f"{v['rms_over_noise']:.2f}", ", ".join(f"{t['term']} ({t['abs_correlation']:.2f})"
                                                                       for t in v["most_correlated_terms"])]
                           for k, v in loc.items()]))
+    if report.get("remaining"):
+        rem = report["remaining"]
+        parts.append("<h2>What the causes explain, what remains</h2><p>" + e(rem["sentence"]) + "</p><p><small>"
+                     + e(rem["test"]) + "</small></p>" + _table(
+                         ["channel", "ratio nominal", "ratio extended", "explained", "acted on", "remains"],
+                         [[e(LABELS.get(c, (c,))[0]), f"{r['ratio_nominal']:.3g}", f"{r['ratio_extended']:.3g}",
+                           "&ndash;" if r["explained_share"] is None else f"{r['explained_share'] * 100:.0f} %",
+                           "yes" if r["acted"] else "", "yes" if r["significant"] else ""]
+                          for c, r in rem["channels"].items()]))
     if report.get("detectability"):
         d = report["detectability"]
         rows = [[e(k), e(v["parameter"]), f"{v['smallest_detectable']:.3g}", e(v["unit"])]
