@@ -5,7 +5,9 @@ of the jsbsim package (no manifest: everything the harness needs is inferred fro
 on the lateral run totter_f1_017 with totter_f1_014 as validation, and on the longitudinal
 run 9752ed20 on its own (last 30 % held out), then prints one table per run:
 
-* the named causes (or "unexplained") of the diagnosis;
+* the named causes (or "unexplained") of the diagnosis, and when the best causes explain the record only
+  in part (lack of fit where they act: not named), those causes and per channel what remains (report
+  ``remaining``: ratio to the floor with the nominal and the extended model, share of the error explained);
 * the stability and control derivatives at the record's mean condition of the nominal
   model and of the extended one (central differences on the JSBSim model with the record's
   mass properties), beside two independent linear identifications of the same record by
@@ -85,7 +87,9 @@ def run(name, estimation, validation, out, workers, log):
     extended = derivatives.extended
     ee = derivatives.identified
     oe = derivatives.output_error
-    gain = report.get("gain")
+    remaining = report.get("remaining")
+    # the gain of the named causes, or (lack of fit where they act: not named) of the causes explaining it in part
+    gain = report.get("gain") or (remaining or {}).get("gain")
     if gain:
         channels = {c: {k: g[k] for k in ("rms_before", "rms_after", "theil_u_before", "theil_u_after")}
                     for c, g in gain["channels"].items()}
@@ -101,11 +105,18 @@ def run(name, estimation, validation, out, workers, log):
     if not causes:
         causes.append("unexplained: " + report["best_candidate"]["why_not"] if report.get("unexplained")
                       else "none named")
+    if remaining and not remaining["named"]:
+        causes += [f"explains in part (not named): {b['summary']}" for b in remaining["explained_by"]]
     summary = {"estimation": str(estimation), "validation": str(validation or "last 30 % held out"),
                "condition": condition, "causes": causes, "unexplained": bool(report.get("unexplained")),
                "derivatives": {k: {"nominal": nominal[k], "extended": (extended or {}).get(k),
                                    "equation_error": ee.get(k), "output_error": oe.get(k)} for k in nominal},
                "validation_channels": channels,
+               "remaining": None if remaining is None else
+               {"named": remaining["named"], "sentence": remaining["sentence"],
+                "channels": {c: {k: r[k] for k in ("ratio_nominal", "ratio_extended", "explained_share", "floor",
+                                                   "significant", "acted")}
+                             for c, r in remaining["channels"].items()}},
                "mass_properties": {k: report.get("model", {}).get(k) for k in ("record_model", "record_model_validation")},
                "outside_physical_range": report["equation_error"].get("outside_physical_range", []),
                "notes": report.get("notes", []),
@@ -137,6 +148,13 @@ def print_table(name, s, log):
     for k, d in s["derivatives"].items():
         ee, oe = d["equation_error"] or (None, None), d["output_error"] or (None, None)
         log(f"{k:<20}{_fmt(d['nominal']):>10}{_fmt(d['extended']):>10}{_fmt(*ee):>22}{_fmt(*oe):>22}")
+    if s.get("remaining"):
+        log(f"{'estimation channel':<20}{'floor':>11}{'nominal/floor':>15}{'extended/floor':>16}{'explained':>11}"
+            f"{'remains':>9}")
+        for ch, r in s["remaining"]["channels"].items():
+            share = "-" if r["explained_share"] is None else f"{r['explained_share'] * 100:.0f} %"
+            log(f"{ch:<20}{r['floor']:>11.3g}{r['ratio_nominal']:>15.0f}{r['ratio_extended']:>16.0f}{share:>11}"
+                f"{'yes' if r['significant'] else 'no':>9}")
     log(f"{'validation channel':<20}{'RMS before':>12}{'RMS after':>12}{'U before':>10}{'U after':>10}")
     for ch, g in s["validation_channels"].items():
         after = "-" if g.get("rms_after") is None else f"{g['rms_after']:.4g}"

@@ -258,8 +258,8 @@ def compare_derivatives(records, refinement=None, checks=None, pairs=PAIRS):
     records : harness.diagnose.records.Records
         Estimation record, nominal model (with the record's mass properties), surfaces.
     refinement : harness.diagnose.refine.Refinement, optional
-        The diagnosis's causes; with causes and no lack of fit (a named diagnosis), the extended model is
-        written to a temporary folder and differentiated too.
+        The diagnosis's causes; with causes, named or (lack of fit where they act) explaining the record in
+        part (report ``remaining``), the extended model is written to a temporary folder and differentiated too.
     pairs : list of (str, str)
         Derivatives to list (default: :data:`LONGITUDINAL` and :data:`LATERAL`).
     checks : harness.diagnose.checks.Checks, optional
@@ -283,7 +283,7 @@ def compare_derivatives(records, refinement=None, checks=None, pairs=PAIRS):
         condition["properties"] = {THRUST_PROPERTY: float(data["thrust_n"].mean()) / units.LBF_TO_N}
     nominal = model_derivatives(records.model, condition, pairs)
     extended = None
-    if refinement is not None and refinement.causes and not refinement.lack_of_fit:
+    if refinement is not None and refinement.causes:
         with tempfile.TemporaryDirectory(prefix="harness-derivatives-") as scratch:
             info = write_variant(records.root, scratch, records.aircraft, refinement.causes,
                                  records.vehicle.mach_property, records.control_properties, dt_s=records.dt_s,

@@ -227,7 +227,7 @@ def build_report(records, checks, mismatch, candidates, selection, refinement, g
                                     "why_not": why}
         if refinement.after:
             report["best_candidate"]["channels_after"] = _channels_block(refinement.after)
-        _remaining(report, records, mismatch, refinement, level, gain, named=False)  # what they explain in part
+        _remaining(report, records, mismatch, selection, refinement, level, gain, named=False)  # what they explain in part
         report["notes"].append("significant mismatch that no cause of the library explains: see residual_location")
         report["detectability"] = _detectability(candidates, records, candidates.level)
         return _stamp(report)
@@ -258,7 +258,7 @@ def build_report(records, checks, mismatch, candidates, selection, refinement, g
     report["cause"] = dict(merged[0])
     report["cause"]["alternatives"] = _alternatives(selection, labels)
     report["channels_after"] = _channels_block(refinement.after)
-    _remaining(report, records, mismatch, refinement, level, None, named=True)
+    _remaining(report, records, mismatch, selection, refinement, level, None, named=True)
     if gain is not None:
         report["gain"] = gain.block
         if gain.failure:
@@ -266,14 +266,20 @@ def build_report(records, checks, mismatch, candidates, selection, refinement, g
     return _stamp(report)
 
 
-def _remaining(report, records, mismatch, refinement, level, gain, named):
+def _remaining(report, records, mismatch, selection, refinement, level, gain, named):
     """report["remaining"] (harness.diagnose.lack_of_fit): per channel what the refined causes leave; for causes
     not named (lack of fit where they act) also their validation gain, there and not in report["gain"]."""
     if not refinement.causes or refinement.replayed is None or refinement.after is None:
         return
+    blocks = []
+    for cause in refinement.causes:
+        block = cause.block()
+        block["estimation_method"] = refinement.method
+        block["equation_error_estimate"] = {k: [float(v), float(c.stds.get(k, math.nan))]
+                                            for c in selection.causes for k, v in c.values.items() if k in cause.values}
+        blocks.append(block)
     report["remaining"] = remaining_block(records.estimation, mismatch.replayed, refinement.replayed, records.channels,
-                                          mismatch.floor, level, refinement.acted,
-                                          _merge_aero([c.block() for c in refinement.causes]), named=named)
+                                          mismatch.floor, level, refinement.acted, _merge_aero(blocks), named=named)
     if gain is not None and gain.block is not None:
         report["remaining"]["gain"] = gain.block
 
