@@ -60,16 +60,18 @@ def test_record_noise_sees_noise_low_passed_before_sampling():
 
 
 def test_channel_noise_keeps_documented_levels():
-    """A documented channel keeps max(third differences, documented): the record noise does not enter it."""
+    """A documented channel keeps max(third differences, documented), a replay input its third differences: the
+    record noise enters neither."""
     rate_hz, sigma = 50.0, 1e-3
     rng = np.random.default_rng(3)
     t = np.arange(4000) / rate_hz
     pre = butter(8, 8.0, fs=rate_hz, output="sos")
     coloured = sosfilt(pre, rng.normal(0.0, sigma, len(t)))
     data = pd.DataFrame({"time_s": t, "alpha_rad": _smooth_signal(t) + coloured,
-                         "beta_rad": _smooth_signal(t) + coloured})
-    level = channel_noise(data, {"alpha_rad": (2e-5, 0.0)})
+                         "beta_rad": _smooth_signal(t) + coloured, "elevator_rad": _smooth_signal(t) + coloured})
+    level = channel_noise(data, {"alpha_rad": (2e-5, 0.0)}, inputs=["elevator_rad"])
     assert level["alpha_rad"] == max(noise_std(data["alpha_rad"]), 2e-5)
+    assert level["elevator_rad"] == noise_std(data["elevator_rad"])
     assert level["beta_rad"] == pytest.approx(record_noise(data["beta_rad"], rate_hz), rel=1e-9)  # rate from time_s
     assert level["beta_rad"] > 3 * noise_std(data["beta_rad"])
 

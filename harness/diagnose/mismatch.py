@@ -85,10 +85,14 @@ class Mismatch:
 def floor_of(simulator, data, channels, documented, seed, base=None):
     """Floor per channel: the sensor noise and the replay's spread under fresh noise, combined (RMS).
 
-    ``base``: the simulator's replay at theta = 0 when it is already at hand (the replay is
-    deterministic, so it is not flown again).
+    The sensor noise of a channel is the documented level where the sensor model gives one, else the
+    record's own (:func:`harness.diagnose.noise.channel_noise`: third differences, or the residual of a
+    smoothing fit, the larger; the replay's input columns by third differences). ``base``: the
+    simulator's replay at theta = 0 when it is already at hand (the replay is deterministic, so it is
+    not flown again).
     """
-    level = channel_noise(data, documented)
+    inputs = [c for c in data.columns if c.endswith(("_rad", "_norm")) and c.split("_")[0] in simulator.controls]
+    level = channel_noise(data, documented, inputs)
     noise = {c: (level[c], documented.get(c, (0.0, 0.0))[1]) for c in level}
     spread = replay_floor(simulator, np.zeros(len(simulator.names)), np.random.default_rng(seed), noise, base)
     sensor = np.array([level[c] for c in channels])

@@ -9,7 +9,7 @@ and ``systems/sensors/tau-s/<column>``, as the data sheet of a real instrument w
 diagnosis uses them; the larger of the two levels counts.
 
 A channel without a documented level (a record of a model without sensor system, real flight data)
-gets the larger of the third-difference level and the record's own noise in the band just above the
+that is not a replay input gets the larger of the third-difference level and the record's own noise in the band just above the
 rigid-body response (:func:`record_noise`): the residual of a smoothing fit of the channel, as SIDPAC
 estimates measurement noise from the residual of its optimal Fourier smoothing (smoo; Klein and
 Morelli 2006, Aircraft System Identification, AIAA, ch. 11, and Morelli's SIDPAC). Third
@@ -95,15 +95,19 @@ def record_noise(values, rate_hz, cutoff_hz=NOISE_CUTOFF_HZ):
     return float(mad / np.sqrt(kept))
 
 
-def channel_noise(data, documented=None):
+def channel_noise(data, documented=None, inputs=()):
     """Noise level [SI] of every record column.
 
     A documented column: the measured white level (third differences) or the documented one, the
     larger. A column without a documented level: the third-difference level or the record's own
-    (:func:`record_noise`, the residual of a smoothing fit), the larger. ``data`` needs ``time_s``
+    (:func:`record_noise`, the residual of a smoothing fit), the larger; except the replay's
+    ``inputs`` (surface and throttle columns), which keep the third-difference level: they move in
+    steps (doublets, 3-2-1-1) whose edges leak into a smoothing residual, and a replay takes them as
+    given (their noise enters the floor only through the replay's spread). ``data`` needs ``time_s``
     for the sample rate (without it, the third-difference level alone).
     """
     documented = documented or {}
+    inputs = set(inputs)
     rate_hz = np.nan
     if "time_s" in data.columns and len(data) > 1:
         rate_hz = 1.0 / float(np.median(np.diff(data["time_s"].to_numpy(float))))
@@ -113,6 +117,8 @@ def channel_noise(data, documented=None):
             continue
         if c in documented:
             out[c] = max(noise_std(data[c]), documented[c][0])
+        elif c in inputs:
+            out[c] = noise_std(data[c])
         else:
             out[c] = max(noise_std(data[c]), record_noise(data[c], rate_hz))
     return out
