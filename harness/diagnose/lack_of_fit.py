@@ -108,8 +108,13 @@ def _sentence(block):
     for c in block["remaining"]:
         r = rows[c]
         share = r["explained_share"]
-        parts.append(f"{c} {r['ratio_extended']:.3g} times its floor (nominal {r['ratio_nominal']:.3g}"
-                     + ("" if share is None or not math.isfinite(share) else f", {share * 100:.0f} % of the error explained")
+        if share is None or not math.isfinite(share):
+            said = ""
+        elif share < 0:
+            said = ", fits worse"
+        else:
+            said = f", {share * 100:.0f} % of the error explained"
+        parts.append(f"{c} {r['ratio_extended']:.3g} times its floor (nominal {r['ratio_nominal']:.3g}" + said
                      + ("" if r["acted"] else ", not acted on") + ")")
     who = "the named causes" if block["named"] else "the best candidates (not named: they leave lack of fit where they act)"
     return f"With {who} the replay residual remains above its floor in " + "; ".join(parts) + "."
