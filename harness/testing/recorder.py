@@ -6,7 +6,14 @@ with its engine/ and systems/, edited or not), trimmed by JSBSim in level flight
 engine running, under a simple pilot loop in Python (pitch attitude held by the elevator,
 wings levelled by the ailerons, a yaw damper on the rudder) while an excitation programme
 plays on all three axes (doublets and 3-2-1-1 inputs on elevator, aileron and rudder, every axis
-excited again in the last 30 % of the record), each added to the pilot's command.
+excited again in the last 30 % of the record), each added to the pilot's command. Every pulse
+edge ramps over :data:`RAMP_S`, as a servo or a pilot moves a surface: the stock c172x's rudder has
+no actuator, so a commanded step would move it within one frame, between two samples of the record,
+and a replay (which interpolates the measured positions between samples) would see it as a ramp over
+a whole sample interval. Measured on a noise-free nominal c172x record (seed 1): with steps, the
+nominal replay's residual RMS was 4.7e-4 rad in beta, 1.1e-3 rad/s in p and in r, 4.1e-3 m/s2 in ay,
+almost all of it in the segments with rudder inputs (three to six times a tenth of :data:`NOISE`);
+with 0.1 s ramps 2.2e-5 rad, 2.6e-4 and 6.0e-5 rad/s, 1.7e-4 m/s2.
 
 Each sample is the model's state read after the frame (when state, air data and forces agree),
 in the flight-record schema of :mod:`harness.record`: surfaces by the flight-test convention
@@ -43,17 +50,26 @@ PROGRAMME = (("elevator", 2.0, 0.5, 0.12, "3211"), ("aileron", 6.0, 1.0, 0.25, "
              ("aileron", 29.0, 1.0, 0.25, "doublet"), ("elevator", 32.5, 0.5, 0.12, "3211"),
              ("rudder", 36.0, 0.6, 0.30, "3211"))
 SHAPES = {"doublet": (1, 1, -1, -1), "3211": (1, 1, 1, -1, -1, 1, -1)}  # unit pulses of the pulse length / 2
+RAMP_S = 0.1  # every pulse edge ramps over this time (four samples at 40 Hz; below the 0.25 s half-pulse)
 COMMAND = {"elevator": "fcs/elevator-cmd-norm", "aileron": "fcs/aileron-cmd-norm", "rudder": "fcs/rudder-cmd-norm"}
 
 
-def excitation(t_s, programme=PROGRAMME):
-    """The programme's commands at time ``t_s`` [s]: ``{axis: value}`` (-norm units)."""
+def excitation(t_s, programme=PROGRAMME, ramp_s=RAMP_S):
+    """The programme's commands at time ``t_s`` [s]: ``{axis: value}`` (-norm units).
+
+    The square pulses averaged over the last ``ramp_s`` (each edge a linear ramp of that length,
+    ending ``ramp_s`` after the square edge; 0: steps).
+    """
     out = {axis: 0.0 for axis in COMMAND}
     for axis, start, pulse, amplitude, shape in programme:
-        signs = SHAPES[shape]
-        k = int(math.floor((t_s - start) / (0.5 * pulse)))
-        if 0 <= k < len(signs):
-            out[axis] += amplitude * signs[k]
+        half = 0.5 * pulse
+        for k, sign in enumerate(SHAPES[shape]):
+            t0, t1 = start + k * half, start + (k + 1) * half
+            if ramp_s > 0:
+                share = max(0.0, min(t_s, t1) - max(t_s - ramp_s, t0)) / ramp_s
+            else:
+                share = 1.0 if t0 <= t_s < t1 else 0.0
+            out[axis] += amplitude * sign * share
     return out
 
 
