@@ -118,3 +118,36 @@ def test_nothing_remains_when_the_causes_explain_every_channel():
     block = remaining_block(data, np.zeros((N, 1)), effect[:, None], ["a"], np.array([sigma]), TestLevel(0.01),
                             acted=["a"])
     assert not block["lack_of_fit"] and block["remaining"] == []
+
+
+def test_report_keeps_causes_that_explain_in_part_with_their_gain():
+    """report.py's block: causes that leave lack of fit where they act (not named) are shown under remaining, with
+    their estimates, bounds, equation-error estimates and validation gain; named causes get no second gain."""
+    from types import SimpleNamespace
+
+    from harness.diagnose.cause import Cause
+    from harness.diagnose.report import _remaining
+
+    rate_hz, sigma = 50.0, 1e-3
+    rng = np.random.default_rng(2)
+    t = np.arange(4000) / rate_hz
+    effect = 0.01 * np.sin(2 * np.pi * 0.5 * t)
+    data = pd.DataFrame({"time_s": t, "alpha_rad": effect + 0.005 * np.sin(2 * np.pi * 0.1 * t) + rng.normal(0, sigma, len(t))})
+    start = Cause("sensor_bias", {"alpha_rad_bias": 0.0}, channel="alpha_rad")
+    ee = start.with_estimates({"alpha_rad_bias": 0.011}, {"alpha_rad_bias": 0.001})
+    oe = start.with_estimates({"alpha_rad_bias": 0.010}, {"alpha_rad_bias": 0.0002})
+    records = SimpleNamespace(estimation=data, channels=["alpha_rad"])
+    mismatch = SimpleNamespace(replayed=np.zeros((len(t), 1)), floor=np.array([sigma]))
+    refinement = SimpleNamespace(causes=[oe], replayed=effect[:, None], after={"alpha_rad": {}}, acted=["alpha_rad"],
+                                 method="output error")
+    selection = SimpleNamespace(causes=[ee])
+    gain = SimpleNamespace(block={"channels": {}, "excited_channels": ["alpha_rad"]})
+    for named in (False, True):
+        report = {}
+        _remaining(report, records, mismatch, selection, refinement, TestLevel(0.01), gain if not named else None, named)
+        block = report["remaining"]
+        assert block["named"] is named and block["remaining"] == ["alpha_rad"]  # the 0.1 Hz part is not modelled
+        cause = block["explained_by"][0]
+        assert cause["parameters"]["alpha_rad_bias"] == [0.010, 0.0002]
+        assert cause["equation_error_estimate"]["alpha_rad_bias"] == [0.011, 0.001]
+        assert ("gain" in block) is (not named)
