@@ -54,3 +54,58 @@ def test_without_angle_noise_the_fit_is_plain_least_squares():
     h = fit(aero_term(evidence, "Cl", "beta"), evidence, coloured=False)
     x, y = evidence.terms["beta"].to_numpy(), evidence.residual[:, CL]
     assert h.theta[0] == pytest.approx(x @ y / (x @ x), rel=1e-9)
+
+
+def _aileron_evidence(rng, n=4000, delta_std=4e-4, noise_std=2e-4, cl_da=0.06, loss=-0.1):
+    """A record in closed form with a noisy aileron pick-off: the true position d, the measured d + n; the
+    measured Cl is (1 + loss) cl_da d, the model's cl_da (d + n), so the residual is loss cl_da d - cl_da n."""
+    d = delta_std * rng.standard_normal(n)
+    e = noise_std * rng.standard_normal(n)
+    residual = np.zeros((n, len(COEFFICIENTS)))
+    residual[:, CL] = loss * cl_da * d - cl_da * e
+    slope = np.zeros((n, len(COEFFICIENTS)))
+    slope[:, CL] = cl_da
+    zeros = np.zeros((n, len(COEFFICIENTS)))
+    noise = {"aileron_rad": {"filtered": noise_std**2, "raw": noise_std**2, "cross": noise_std**2}}
+    return Evidence(residual=residual, scale=np.ones(len(COEFFICIENTS)), terms=pd.DataFrame({"aileron": d + e}),
+                    d_alpha=zeros, d_beta=zeros, d_control={"aileron": slope},
+                    contribution={"aileron": slope * (d + e)[:, None]}, control_rate={"aileron": np.zeros(n)},
+                    cn=np.zeros(n), cy=np.zeros(n), span_m=1.0, chord_m=1.0,
+                    sensors={"alpha_rad": np.zeros(n), "beta_rad": np.zeros(n)}, rate_hz=40.0, angle_noise=noise)
+
+
+def test_a_noisy_surface_pick_off_is_compensated_in_effectiveness_and_its_library_term():
+    from harness.diagnose.hypotheses import physical_candidates
+
+    rng = np.random.default_rng(5)
+    loss, delta_std, noise_std, cl_da = -0.1, 4e-4, 2e-4, 0.06
+    share = noise_std**2 / (delta_std**2 + noise_std**2)
+    plain, effectiveness, term = [], [], []
+    for _ in range(40):
+        evidence = _aileron_evidence(rng, delta_std=delta_std, noise_std=noise_std, cl_da=cl_da, loss=loss)
+        mechanism = [h for h in physical_candidates(evidence, ["aileron"]) if h.cause.kind == "control_effectiveness"][0]
+        effectiveness.append(fit(mechanism, evidence, coloured=False).theta[0])
+        term.append(fit(aero_term(evidence, "Cl", "aileron"), evidence, coloured=False).theta[0])
+        x, y = evidence.contribution["aileron"][:, CL], evidence.residual[:, CL]
+        plain.append(float(x @ y / (x @ x)))
+    # plain least squares: the loss attenuated, and minus the whole noise share (closed form)
+    assert np.mean(plain) == pytest.approx(loss * (1 - share) - share, abs=5e-3)
+    assert np.mean(effectiveness) == pytest.approx(loss, abs=5e-3)
+    assert np.mean(term) == pytest.approx(loss * cl_da, abs=5e-3 * cl_da)
+
+
+def test_surface_noise_is_the_filtered_mean_square_of_white_pick_off_noise():
+    from harness.diagnose.evidence import surface_noise
+    from harness.diagnose.signals import smooth
+
+    rng = np.random.default_rng(6)
+    n, sigma, rate_hz = 40_000, 2e-4, 40.0
+    noise = sigma * rng.standard_normal(n)
+    data = pd.DataFrame({"aileron_rad": noise})
+    got = surface_noise(data, rate_hz, ["aileron"])["aileron_rad"]
+    filtered = smooth(noise, rate_hz)
+    inner = slice(200, n - 200)  # the filter's ends left out, as the evidence does
+    # 40 000 samples: the sample mean squares are within a few per cent of their expectations
+    assert got["raw"] == pytest.approx(np.mean(noise[inner] ** 2), rel=0.05)
+    assert got["filtered"] == pytest.approx(np.mean(filtered[inner] ** 2), rel=0.08)
+    assert got["cross"] == pytest.approx(np.mean((noise * filtered)[inner]), rel=0.08)
