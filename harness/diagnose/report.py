@@ -357,10 +357,10 @@ def summary_lines(report):
             lines.append(f"cause ({cause['kind']}): {cause['summary']}")
     elif report["unexplained"]:
         lines.append("cause: unexplained by the library; " + report["best_candidate"]["why_not"])
-    if report.get("remaining") and report["remaining"]["lack_of_fit"]:
-        lines.append("remaining: " + report["remaining"]["sentence"])
     else:
         lines.append("cause: none (nothing proposed)")
+    if report.get("remaining") and report["remaining"]["lack_of_fit"]:
+        lines.append("remaining: " + report["remaining"]["sentence"])
     if report["gain"]:
         g = report["gain"]
         parts = [f"{c} {g['channels'][c]['reduction_pct']:.0f} %" for c in g["excited_channels"]]
