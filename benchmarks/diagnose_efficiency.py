@@ -45,8 +45,11 @@ TARGET_RATIO = 1.5
 
 def effect_of(aircraft, kind, fraction):
     """The fixed effect of a kind: ``fraction`` of the way through the family's last range (the one
-    of the increasing side)."""
-    family = family_of(aircraft)[0]
+    of the increasing side); of a two-at-once kind, each part so in its own range."""
+    family, _, combined = family_of(aircraft)
+    if kind in combined:
+        parts = [effect_of(aircraft, part, fraction).to_dict() for part in combined[kind]]
+        return HiddenEffect(kind, math.nan, None, {"parts": parts})
     lo, hi = family[kind][0][-1]
     if lo < 0 and hi <= 0:  # a range of negative sizes: from the small end
         lo, hi = hi, lo
@@ -65,13 +68,14 @@ def _one(args):
     return result
 
 
-def summarise(results):
-    """Figures over the replicas whose report named the injected parameter."""
+def summarise(results, index=0):
+    """Figures over the replicas whose report named every injected parameter, for the ``index``-th of them
+    (a two-at-once kind has two)."""
     good = [r for r in results if r.get("grade") and r["grade"]["term_ok"]]
-    est = np.array([r["grade"]["estimate"] for r in good])
-    std = np.array([r["grade"]["std"] for r in good])
+    est = np.array([r["grade"]["parameters"][index]["estimate"] for r in good])
+    std = np.array([r["grade"]["parameters"][index]["std"] for r in good])
     graded = [r for r in results if r.get("grade") and r["grade"].get("parameters")]
-    truth = graded[0]["grade"]["parameters"][0]["truth"] if graded else math.nan
+    truth = graded[0]["grade"]["parameters"][index]["truth"] if graded else math.nan
     n = len(est)
     out = {"truth": truth, "n": len(results), "n_right_term": n, "n_crashed": sum(1 for r in results if r.get("error")),
            "n_hit": sum(1 for r in results if r.get("grade") and r["grade"]["hit"])}
@@ -94,11 +98,11 @@ def main(argv=None):
     parser.add_argument("--out", default=str(REPO / "out" / "benchmarks" / "diagnose_efficiency"),
                         help="folder of the case files (resumable)")
     args = parser.parse_args(argv)
-    family = family_of(args.aircraft)[0]
+    family, _, combined = family_of(args.aircraft)
     kinds = args.kinds or list(family)
-    unknown = [k for k in kinds if k not in family]
+    unknown = [k for k in kinds if k not in family and k not in combined]
     if unknown:
-        parser.error(f"--kinds: {unknown} not in the {args.aircraft} family ({', '.join(family)})")
+        parser.error(f"--kinds: {unknown} not in the {args.aircraft} family ({', '.join(list(family) + list(combined))})")
     print(f"code: {code_version()}")
     cases = []
     for kind in kinds:
@@ -110,13 +114,15 @@ def main(argv=None):
     print(f"\n{args.aircraft}: {args.replicas} noise replicas per kind, size at {args.size_fraction:g} of the range")
     print(f"{'kind':<24} {'truth':>11} {'named':>6} {'mean':>11} {'scatter':>10} {'mean std':>10} {'ratio':>6} "
           f"{'bias/sem':>8} {'rms z':>6} {'in 3 std':>8} {'<= 1.5':>6}")
-    for kind in kinds:
-        f = summarise([r for (key, _), r in zip(cases, results) if key.startswith(kind + "_")])
+    rows = [(kind, i, f"{kind}[{part}]" if kind in combined else kind)
+            for kind in kinds for i, part in enumerate(combined.get(kind, [kind]))]
+    for kind, index, label in rows:
+        f = summarise([r for (key, _), r in zip(cases, results) if key.rsplit("_", 1)[0] == kind], index)
         if "mean" not in f:
-            print(f"{kind:<24} {f['truth']:>11.4g} {f['n_right_term']:>3}/{f['n']:<2} (too few named to measure a scatter;"
+            print(f"{label:<24} {f['truth']:>11.4g} {f['n_right_term']:>3}/{f['n']:<2} (too few named to measure a scatter;"
                   f" {f['n_crashed']} crashed)")
             continue
-        print(f"{kind:<24} {f['truth']:>11.4g} {f['n_right_term']:>3}/{f['n']:<2} {f['mean']:>11.4g} {f['scatter']:>10.3g} "
+        print(f"{label:<24} {f['truth']:>11.4g} {f['n_right_term']:>3}/{f['n']:<2} {f['mean']:>11.4g} {f['scatter']:>10.3g} "
               f"{f['mean_reported_std']:>10.3g} {f['ratio']:>6.2f} {f['bias_over_sem']:>+8.1f} {f['rms_z']:>6.2f} "
               f"{100 * f['within_3std']:>7.0f}% {'yes' if f['ratio'] <= TARGET_RATIO else 'NO':>6}")
     times = [r["diagnose_s"] for r in results if "diagnose_s" in r]

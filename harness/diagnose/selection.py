@@ -28,11 +28,13 @@ likelihood ratio is evaluated at the equation-error estimate, not at the output-
 is smaller than the optimum's, so the test errs on the side of naming nothing. A candidate whose
 replay diverges is dropped with its reason.
 
-*Form* (lack of fit in equation error, :func:`split_consistency`), a condition of entry: the causes
-with the candidate are fitted apart where each sensitivity is small and where it is large; causes of
-the right form have one value in both (up to their coloured-residual bounds), while a cause that only
-approximates an effect outside the library takes values that depend on the amplitude. Wald test at
-the level. A sensor cause of an
+*Form* (lack of fit in equation error, :func:`form_consistency`), a condition of entry: the causes
+with the candidate are fitted apart where each sensitivity is small and where it is large
+(:func:`split_consistency`), and each library term apart by the amplitude and the direction of the
+motion its regressor makes in the candidate's replay (:func:`motion_consistency`: an effect with
+memory, such as a hysteresis taken for a damping term, takes another value where the motion turns
+back); causes of the right form have one value in every part (up to their coloured-residual
+bounds). Wald tests, Holm over the two at the level. A sensor cause of an
 air-data angle must also agree with the flight-path reconstruction, which is independent of the
 aerodynamic model (:func:`kinematic_agreement`). A candidate failing either is refused (and listed),
 and the next confirmed candidate is tried. A mismatch whose candidates are all refused is
@@ -46,13 +48,14 @@ import numpy as np
 from scipy import stats
 
 from harness.diagnose.check import kinematic_flow
+from harness.diagnose.evidence import replayed_terms
 from harness.diagnose.hypotheses import MAX_LAG_S, joint_fit, propose
 from harness.diagnose.significance import bic, effective_samples, holm, likelihood_ratio, wald_test
 from harness.diagnose.variant import replay_many
 from harness.ident.covariance import coloured_covariance
 from harness.ident.least_squares import ordinary_least_squares
 
-__all__ = ["Selection", "select", "split_consistency", "MAX_CAUSES"]
+__all__ = ["Selection", "select", "split_consistency", "motion_consistency", "form_consistency", "MAX_CAUSES"]
 
 MAX_CAUSES = 4  # forward selection stops after this many causes (each step costs one replay per candidate)
 # BIC differences below 2 are "not worth more than a bare mention" (Kass and Raftery 1995, J. Am. Stat.
@@ -174,12 +177,13 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
         passed = holm([t["p_value"] for t in trials], level)
         best = None
         for t in _entry_order([t for t, ok in zip(trials, passed) if ok]):
-            t["split"] = split_consistency(chosen + [t["hypothesis"]], candidates.evidence, level)
+            t["split"] = form_consistency(chosen + [t["hypothesis"]], candidates.evidence, level,
+                                          replayed_terms(records, t["replayed"], candidates.evidence))
             kinematic = kinematic_agreement(t["causes"][-1], data, records.rate_hz, level)
             if not t["split"]["significant"] and not (kinematic and kinematic["significant"]):
                 best = t
                 break
-            why = (f"its values differ between small and large excitation (split-record test, p = {t['split']['p_value']:.2g})"
+            why = (f"its values differ between parts of the record ({t['split']['failed']}, p = {t['split']['p_value']:.2g})"
                    if t["split"]["significant"] else
                    f"the flight-path reconstruction does not confirm it (sensor error {kinematic['kinematic'][0]:.3g} "
                    f"+- {kinematic['kinematic'][1]:.2g}, p = {kinematic['p_value']:.2g})")
@@ -325,4 +329,149 @@ def split_consistency(chosen, evidence, level):
                test=f"each chosen parameter fitted by equation error apart where its sensitivity is below and "
                     f"above its median; the two values against their coloured-residual covariance (Wald, "
                     f"chi-squared with {k} dof) at {level.text()}: a cause of the right form takes one value in both")
+    return out
+
+
+def _group_test(s, r, group, parts, max_lag, tested):
+    """Parameters whose ``tested`` flag is set split in ``parts`` columns by ``group`` (n, k) of integers
+    0 .. parts-1, the others kept whole, all fitted together by least squares with their coloured-residual
+    covariance; Wald test that the values of every tested parameter agree over its parts (chi-squared
+    with (parts - 1) per tested parameter). Returns (values (parts, k), stds (parts, k), statistic, p-value,
+    dof); an untested parameter has its one value in every row."""
+    n, _, k = s.shape
+    columns, where = [], []  # where[j] = the columns of parameter j
+    for j in range(k):
+        if tested[j]:
+            where.append(list(range(len(columns), len(columns) + parts)))
+            columns += [s[:, :, j] * (group[:, j] == g)[:, None] for g in range(parts)]
+        else:
+            where.append([len(columns)] * parts)
+            columns.append(s[:, :, j])
+    columns = np.stack(columns, axis=2)  # (n, 6, m)
+    m = columns.shape[2]
+    a = columns.reshape(-1, m)
+    theta, *_ = np.linalg.lstsq(a, r.reshape(-1), rcond=None)
+    after = r - columns @ theta
+    white = float(np.sum(after**2)) / max(1, after.size - m) * np.linalg.pinv(a.T @ a)
+    cov = coloured_covariance(columns, after, max_lag=max_lag)
+    # never tighter than the white-noise bound (as the candidate screen's standard errors)
+    grow = np.sqrt(np.maximum(np.diag(cov), np.diag(white)) / np.maximum(np.diag(cov), 1e-300))
+    cov = cov * np.outer(grow, grow)
+    rows = []
+    for j in range(k):
+        if tested[j]:
+            for g in range(1, parts):
+                row = np.zeros(m)
+                row[where[j][g]], row[where[j][0]] = 1.0, -1.0
+                rows.append(row)
+    contrast = np.array(rows)
+    statistic, p = wald_test(contrast @ theta, contrast @ cov @ contrast.T)
+    index = np.array(where).T  # (parts, k)
+    return theta[index], np.sqrt(np.maximum(np.diag(cov), 0.0))[index], statistic, p, len(rows)
+
+
+def _library_term(hypothesis):
+    """The library regressor of a one-term aero cause (``Cm:qhat`` -> ``qhat``), or None."""
+    if hypothesis.cause.kind != "aero" or hypothesis.k != 1:
+        return None
+    return hypothesis.params[0].split(":", 1)[1]
+
+
+def motion_consistency(chosen, evidence, motion, level):
+    """Whether each chosen library term takes one value whatever the motion of its regressor (a form test).
+
+    A library term is a function of the instantaneous state. An effect with memory, which the library
+    does not hold, is a function of the state's history too: a backlash on alpha moves Cm by a fixed
+    amount, of the sign of alpha's direction of travel, and passes through zero only while alpha turns
+    back through the backlash; taken for a damping term, the value the record gives it differs between
+    the samples where the motion grows and where it dies away, most where the motion is small. The
+    samples of each library term are put in four parts, by the regressor's magnitude (below or above
+    its median) and by whether the magnitude grows or shrinks, both read from the regressor computed
+    on the candidate's replay (``motion``, :func:`harness.diagnose.evidence.replayed_terms`); the causes
+    are fitted together by weighted least squares with each library term split in its four parts (the
+    other causes whole) and their coloured-residual covariance (Morelli and Klein 1997); Wald test that
+    the four values of every library term agree, chi-squared with 3 degrees of freedom per term, at
+    ``level``.
+
+    The parts are read from the replay, not from the measured regressor: the direction in which a
+    measured rate moves is the sign of its measured derivative, whose noise is the noise of the
+    measured moment coefficient, so that grouping by it selects the residual's noise (measured, on
+    records of the nominal ARES grouped by the measured regressors: Cn:rhat's two directions differ
+    at p = 1e-7, Cl:phat's at p = 0.004; by the replay, p = 0.13 and 0.83). The replay carries no
+    sensor noise after the start of each segment.
+
+    Parameters
+    ----------
+    chosen : list of Hypothesis
+    evidence : harness.diagnose.evidence.Evidence
+        The weighted evidence of the candidate screen.
+    motion : pandas.DataFrame or None
+        The library regressors on the candidate's replay, rows and columns of ``evidence.terms``.
+    level : harness.diagnose.significance.TestLevel
+
+    Returns
+    -------
+    dict or None
+        ``values`` (``{parameter: [[value, std]] * 4}`` for small-shrinking, small-growing,
+        large-shrinking, large-growing), ``statistic``, ``dof``, ``p_value``, ``significant`` (the values
+        differ at ``level``), ``test``; None without a library term whose regressor moves, or without
+        ``motion``.
+    """
+    if motion is None:
+        return None
+    w = evidence.weights
+    s = np.concatenate([h.sensitivities for h in chosen], axis=2) * w[None, :, None]
+    r = evidence.residual * w[None, :]
+    n, _, k = s.shape
+    terms = [_library_term(h) for h in chosen]  # every chosen hypothesis holds one parameter per term
+    groups = np.zeros((n, k), dtype=int)
+    tested = np.zeros(k, dtype=bool)
+    j = 0
+    for h, term in zip(chosen, terms):
+        if term is not None and term in motion.columns and h.k == 1:
+            size = np.abs(motion[term].to_numpy(float))
+            if np.ptp(size) > 0:
+                growing = np.gradient(size) > 0
+                large = size > np.median(size)
+                groups[:, j] = 2 * large + growing
+                tested[j] = len(np.unique(groups[:, j])) == 4
+        j += h.k
+    if not tested.any():
+        return None
+    max_lag = max(1, int(round(MAX_LAG_S * evidence.rate_hz)))
+    values, stds, statistic, p, dof = _group_test(s, r, groups, 4, max_lag, tested)
+    names = [p_ for h in chosen for p_ in h.params]
+    return {"values": {name: [[float(values[g, j]), float(stds[g, j])] for g in range(4)]
+                       for j, name in enumerate(names) if tested[j]},
+            "statistic": statistic, "dof": dof, "p_value": p, "significant": bool(p < level.alpha),
+            "test": f"each chosen library term fitted by equation error apart by the magnitude (below, above its "
+                    f"median) and the direction (growing, shrinking) of its regressor on the candidate's replay; "
+                    f"the four values against their coloured-residual covariance (Wald, chi-squared with {dof} dof) "
+                    f"at {level.text()}: a term of the right form takes one value in all four"}
+
+
+def form_consistency(chosen, evidence, level, motion=None):
+    """The form tests of the chosen causes, :func:`split_consistency` and :func:`motion_consistency`,
+    Holm over the two at ``level`` (a cause of the right form is refused at most at the level).
+
+    Returns
+    -------
+    dict
+        :func:`split_consistency`'s dict (its ``magnitude`` block), with ``motion`` (the other test's dict,
+        or None), ``p_value`` (the Holm-adjusted p-value of the two: the smallest times their number),
+        ``significant`` (either rejects, Holm), ``failed`` (which test rejected, for the report) and
+        ``test`` (the sentence of both).
+    """
+    out = split_consistency(chosen, evidence, level)
+    moving = motion_consistency(chosen, evidence, motion, level)
+    tests = [("split by the size of the sensitivity", out["p_value"], out["test"])]
+    if moving is not None:
+        tests.append(("split by the motion of the regressor in the replay", moving["p_value"], moving["test"]))
+    rejected = holm([t[1] for t in tests], level)
+    out["motion"] = moving
+    out["split_p_value"] = out["p_value"]
+    out["p_value"] = float(min(1.0, len(tests) * min(t[1] for t in tests)))
+    out["significant"] = bool(any(rejected))
+    out["failed"] = ", ".join(t[0] for t, bad in zip(tests, rejected) if bad) or None
+    out["test"] = "; ".join(t[2] for t in tests) + (f" (Holm over the {len(tests)} at {level.text()})" if len(tests) > 1 else "")
     return out
