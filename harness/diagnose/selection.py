@@ -99,9 +99,21 @@ class Selection:
 
     @property
     def inconsistent(self):
-        """No cause named, and a candidate the outputs confirm was refused because its values differ between
-        small and large excitation (lack of fit: it approximates an effect of another form)."""
-        return bool(self.refused) and not self.chosen
+        """A candidate the outputs confirm was refused because its values differ between parts of the record
+        (lack of fit: it approximates an effect of another form), and either no cause was named, or the
+        refused one was confirmed with the named causes already in the model and by a larger likelihood
+        ratio than any of them entered with: the record's largest mismatch is one the library does not
+        express, and the causes named beside it do not explain the record. (Measured: a backlash on the
+        EFTV's alpha, its Cm:qhat refused, LR 376 with the aileron's effectiveness in the model, while
+        that entered at LR 13 on the aileron's known equation-error bias.)"""
+        if not self.refused:
+            return False
+        if not self.chosen:
+            return True
+        entered = [(i, t) for i, step in enumerate(self.steps, start=1) for t in step if t["entered"]]
+        last = max(i for i, _ in entered)
+        strongest = max(t["lr"] for _, t in entered)
+        return any(r["step"] > last and r.get("lr", -np.inf) > strongest for r in self.refused)
 
 
 def _conflicts(candidate, chosen):
@@ -188,6 +200,7 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
                    f"the flight-path reconstruction does not confirm it (sensor error {kinematic['kinematic'][0]:.3g} "
                    f"+- {kinematic['kinematic'][1]:.2g}, p = {kinematic['p_value']:.2g})")
             refused.append({"label": t["hypothesis"].key, "summary": t["causes"][-1].sentence(), "step": len(steps) + 1,
+                            "lr": t["lr"],
                             "split_consistency": t["split"], "kinematic_agreement": kinematic, "why": why})
         steps.append([{"label": t["hypothesis"].key, "summary": t["causes"][-1].sentence(), "lr": t["lr"],
                        "p_value": t["p_value"], "bic": t["bic"], "passed": ok, "entered": t is best,
@@ -332,28 +345,39 @@ def split_consistency(chosen, evidence, level):
     return out
 
 
-def _group_test(s, r, group, parts, max_lag, tested):
+def _group_test(s, r, group, parts, max_lag, tested, instruments=None):
     """Parameters whose ``tested`` flag is set split in ``parts`` columns by ``group`` (n, k) of integers
-    0 .. parts-1, the others kept whole, all fitted together by least squares with their coloured-residual
-    covariance; Wald test that the values of every tested parameter agree over its parts (chi-squared
-    with (parts - 1) per tested parameter). Returns (values (parts, k), stds (parts, k), statistic, p-value,
+    0 .. parts-1, the others kept whole, all fitted together with their coloured-residual covariance;
+    Wald test that the values of every tested parameter agree over its parts (chi-squared with
+    (parts - 1) per tested parameter).
+
+    With ``instruments`` (n, 6, k), the fit is by instrumental variables, each column's instrument
+    being the same column of ``instruments`` split the same way: ``theta = (Z'A)^-1 Z'r``, covariance
+    ``(Z'A)^-1 Z' Rvv Z (A'Z)^-1`` with the coloured-residual middle term (Morelli and Klein 1997), never
+    tighter than its white-noise form. Returns (values (parts, k), stds (parts, k), statistic, p-value,
     dof); an untested parameter has its one value in every row."""
     n, _, k = s.shape
-    columns, where = [], []  # where[j] = the columns of parameter j
+    z_all = s if instruments is None else instruments
+    columns, inst, where = [], [], []  # where[j] = the columns of parameter j
     for j in range(k):
         if tested[j]:
             where.append(list(range(len(columns), len(columns) + parts)))
             columns += [s[:, :, j] * (group[:, j] == g)[:, None] for g in range(parts)]
+            inst += [z_all[:, :, j] * (group[:, j] == g)[:, None] for g in range(parts)]
         else:
             where.append([len(columns)] * parts)
             columns.append(s[:, :, j])
-    columns = np.stack(columns, axis=2)  # (n, 6, m)
+            inst.append(s[:, :, j])
+    columns, inst = np.stack(columns, axis=2), np.stack(inst, axis=2)  # (n, 6, m)
     m = columns.shape[2]
-    a = columns.reshape(-1, m)
-    theta, *_ = np.linalg.lstsq(a, r.reshape(-1), rcond=None)
+    a, z = columns.reshape(-1, m), inst.reshape(-1, m)
+    za = z.T @ a
+    theta = np.linalg.lstsq(za, z.T @ r.reshape(-1), rcond=None)[0]
     after = r - columns @ theta
-    white = float(np.sum(after**2)) / max(1, after.size - m) * np.linalg.pinv(a.T @ a)
-    cov = coloured_covariance(columns, after, max_lag=max_lag)
+    outer = np.linalg.pinv(za)
+    zz = z.T @ z
+    white = float(np.sum(after**2)) / max(1, after.size - m) * outer @ zz @ outer.T
+    cov = outer @ zz @ coloured_covariance(inst, after, max_lag=max_lag) @ zz @ outer.T
     # never tighter than the white-noise bound (as the candidate screen's standard errors)
     grow = np.sqrt(np.maximum(np.diag(cov), np.diag(white)) / np.maximum(np.diag(cov), 1e-300))
     cov = cov * np.outer(grow, grow)
@@ -388,8 +412,8 @@ def motion_consistency(chosen, evidence, motion, level):
     samples of each library term are put in four parts, by the regressor's magnitude (below or above
     its median) and by whether the magnitude grows or shrinks, both read from the regressor computed
     on the candidate's replay (``motion``, :func:`harness.diagnose.evidence.replayed_terms`); the causes
-    are fitted together by weighted least squares with each library term split in its four parts (the
-    other causes whole) and their coloured-residual covariance (Morelli and Klein 1997); Wald test that
+    are fitted together with each library term split in its four parts (the other causes whole) and
+    their coloured-residual covariance (Morelli and Klein 1997); Wald test that
     the four values of every library term agree, chi-squared with 3 degrees of freedom per term, at
     ``level``.
 
@@ -398,7 +422,12 @@ def motion_consistency(chosen, evidence, motion, level):
     measured moment coefficient, so that grouping by it selects the residual's noise (measured, on
     records of the nominal ARES grouped by the measured regressors: Cn:rhat's two directions differ
     at p = 1e-7, Cl:phat's at p = 0.004; by the replay, p = 0.13 and 0.83). The replay carries no
-    sensor noise after the start of each segment.
+    sensor noise after the start of each segment. For the same reason the values are fitted by
+    instrumental variables, the replayed regressor the instrument of the measured one: by least
+    squares, the noise of the measured regressor pulls the small-motion parts' values towards zero (a
+    true EFTV pitch-damping change, -1.746 per q-hat: -1.39 and -1.41 +- 0.08 where the motion is small
+    against -1.74 and -1.75 +- 0.008 where it is large, p = 3e-6; by instrumental variables -1.64, -1.65,
+    -1.74, -1.75, p = 0.25).
 
     Parameters
     ----------
@@ -426,20 +455,25 @@ def motion_consistency(chosen, evidence, motion, level):
     terms = [_library_term(h) for h in chosen]  # every chosen hypothesis holds one parameter per term
     groups = np.zeros((n, k), dtype=int)
     tested = np.zeros(k, dtype=bool)
+    instruments = s.copy()
     j = 0
     for h, term in zip(chosen, terms):
         if term is not None and term in motion.columns and h.k == 1:
-            size = np.abs(motion[term].to_numpy(float))
-            if np.ptp(size) > 0:
+            regressor = motion[term].to_numpy(float)
+            size = np.abs(regressor)
+            coefficient = np.flatnonzero(np.any(h.sensitivities[:, :, 0] != 0, axis=0))
+            if np.ptp(size) > 0 and len(coefficient) == 1:
                 growing = np.gradient(size) > 0
                 large = size > np.median(size)
                 groups[:, j] = 2 * large + growing
                 tested[j] = len(np.unique(groups[:, j])) == 4
+                instruments[:, :, j] = 0.0
+                instruments[:, coefficient[0], j] = regressor * w[coefficient[0]]
         j += h.k
     if not tested.any():
         return None
     max_lag = max(1, int(round(MAX_LAG_S * evidence.rate_hz)))
-    values, stds, statistic, p, dof = _group_test(s, r, groups, 4, max_lag, tested)
+    values, stds, statistic, p, dof = _group_test(s, r, groups, 4, max_lag, tested, instruments)
     names = [p_ for h in chosen for p_ in h.params]
     return {"values": {name: [[float(values[g, j]), float(stds[g, j])] for g in range(4)]
                        for j, name in enumerate(names) if tested[j]},
