@@ -30,11 +30,14 @@ replay diverges is dropped with its reason.
 
 *Form* (lack of fit in equation error, :func:`form_consistency`), a condition of entry: the causes
 with the candidate are fitted apart where each sensitivity is small and where it is large
-(:func:`split_consistency`), and each library term apart by the amplitude and the direction of the
-motion its regressor makes in the candidate's replay (:func:`motion_consistency`: an effect with
-memory, such as a hysteresis taken for a damping term, takes another value where the motion turns
-back); causes of the right form have one value in every part (up to their coloured-residual
-bounds). Wald tests, Holm over the two at the level. A sensor cause of an
+(:func:`split_consistency`); causes of the right form have one value in both (up to their
+coloured-residual bounds), while a cause that only approximates an effect outside the library takes
+values that depend on the amplitude. Wald test at the level. :func:`motion_consistency` (each
+library term apart by the amplitude and the direction of its regressor's motion in the candidate's
+replay) refuses a damping term fitted to a backlash on alpha, which the split by amplitude passes,
+but is not called: on the EFTV the equation-error residual of Cm carries a direction-dependent
+misfit of its own, and it refused true pitch-damping changes of 0.045 and 0.115 per q-hat (p = 0.007
+and 8e-6); see its docstring. A sensor cause of an
 air-data angle must also agree with the flight-path reconstruction, which is independent of the
 aerodynamic model (:func:`kinematic_agreement`). A candidate failing either is refused (and listed),
 and the next confirmed candidate is tried. A mismatch whose candidates are all refused is
@@ -48,7 +51,6 @@ import numpy as np
 from scipy import stats
 
 from harness.diagnose.check import kinematic_flow
-from harness.diagnose.evidence import replayed_terms
 from harness.diagnose.hypotheses import MAX_LAG_S, joint_fit, propose
 from harness.diagnose.significance import bic, effective_samples, holm, likelihood_ratio, wald_test
 from harness.diagnose.variant import replay_many
@@ -189,8 +191,7 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
         passed = holm([t["p_value"] for t in trials], level)
         best = None
         for t in _entry_order([t for t, ok in zip(trials, passed) if ok]):
-            t["split"] = form_consistency(chosen + [t["hypothesis"]], candidates.evidence, level,
-                                          replayed_terms(records, t["replayed"], candidates.evidence))
+            t["split"] = form_consistency(chosen + [t["hypothesis"]], candidates.evidence, level)
             kinematic = kinematic_agreement(t["causes"][-1], data, records.rate_hz, level)
             if not t["split"]["significant"] and not (kinematic and kinematic["significant"]):
                 best = t
@@ -345,11 +346,12 @@ def split_consistency(chosen, evidence, level):
     return out
 
 
-def _group_test(s, r, group, parts, max_lag, tested, instruments=None):
+def _group_test(s, r, group, parts, max_lag, tested, instruments=None, pairs=None):
     """Parameters whose ``tested`` flag is set split in ``parts`` columns by ``group`` (n, k) of integers
     0 .. parts-1, the others kept whole, all fitted together with their coloured-residual covariance;
     Wald test that the values of every tested parameter agree over its parts (chi-squared with
-    (parts - 1) per tested parameter).
+    (parts - 1) per tested parameter), or, with ``pairs`` (list of (part, part)), that each pair's two
+    values agree (one degree of freedom per pair and tested parameter).
 
     With ``instruments`` (n, 6, k), the fit is by instrumental variables, each column's instrument
     being the same column of ``instruments`` split the same way: ``theta = (Z'A)^-1 Z'r``, covariance
@@ -384,9 +386,9 @@ def _group_test(s, r, group, parts, max_lag, tested, instruments=None):
     rows = []
     for j in range(k):
         if tested[j]:
-            for g in range(1, parts):
+            for g0, g1 in pairs or [(0, g) for g in range(1, parts)]:
                 row = np.zeros(m)
-                row[where[j][g]], row[where[j][0]] = 1.0, -1.0
+                row[where[j][g1]], row[where[j][g0]] = 1.0, -1.0
                 rows.append(row)
     contrast = np.array(rows)
     statistic, p = wald_test(contrast @ theta, contrast @ cov @ contrast.T)
@@ -413,9 +415,12 @@ def motion_consistency(chosen, evidence, motion, level):
     its median) and by whether the magnitude grows or shrinks, both read from the regressor computed
     on the candidate's replay (``motion``, :func:`harness.diagnose.evidence.replayed_terms`); the causes
     are fitted together with each library term split in its four parts (the other causes whole) and
-    their coloured-residual covariance (Morelli and Klein 1997); Wald test that
-    the four values of every library term agree, chi-squared with 3 degrees of freedom per term, at
-    ``level``.
+    their coloured-residual covariance (Morelli and Klein 1997); Wald test that, in each half of the
+    amplitude, the values where the motion grows and where it shrinks agree, chi-squared with 2
+    degrees of freedom per term, at ``level``. (The amplitude alone is :func:`split_consistency`'s
+    test; with it in this one too, the four values of a true EFTV pitch-damping change of 0.115 per
+    q-hat beside an alpha bias, 0.19 and -0.03 +- 0.06 where the motion is small against 0.110 and
+    0.096 +- 0.006 where it is large, were refused at p = 2e-4; by direction alone p = 0.013.)
 
     The parts are read from the replay, not from the measured regressor: the direction in which a
     measured rate moves is the sign of its measured derivative, whose noise is the noise of the
@@ -428,6 +433,15 @@ def motion_consistency(chosen, evidence, motion, level):
     true EFTV pitch-damping change, -1.746 per q-hat: -1.39 and -1.41 +- 0.08 where the motion is small
     against -1.74 and -1.75 +- 0.008 where it is large, p = 3e-6; by instrumental variables -1.64, -1.65,
     -1.74, -1.75, p = 0.25).
+
+    Not called by :func:`select` (measured on main's records, issue 11): it refuses the backlash
+    draws on both vehicles (ARES Cm:qhat p = 4e-5, 8e-4 and 1.5e-3 over three draws; EFTV p < 1e-30),
+    passes true ARES damping changes and nominal ARES records (p = 0.17 to 0.9), but on the EFTV the
+    equation-error residual of Cm holds a direction-dependent misfit of about 0.013 per q-hat that no
+    cause of the library removes (an elevator delay in the model does not): with a true change of
+    0.045 per q-hat, 0.040 and 0.027 +- 0.005 where the motion is large, p = 0.007; of 0.115 beside an
+    alpha bias, p = 8e-6. Its residual is then not noise after the right cause, and the test does not
+    hold its level there.
 
     Parameters
     ----------
@@ -473,20 +487,24 @@ def motion_consistency(chosen, evidence, motion, level):
     if not tested.any():
         return None
     max_lag = max(1, int(round(MAX_LAG_S * evidence.rate_hz)))
-    values, stds, statistic, p, dof = _group_test(s, r, groups, 4, max_lag, tested, instruments)
+    # the direction of travel within each half of the amplitude (the amplitude itself is split_consistency's)
+    values, stds, statistic, p, dof = _group_test(s, r, groups, 4, max_lag, tested, instruments, pairs=[(0, 1), (2, 3)])
     names = [p_ for h in chosen for p_ in h.params]
     return {"values": {name: [[float(values[g, j]), float(stds[g, j])] for g in range(4)]
                        for j, name in enumerate(names) if tested[j]},
             "statistic": statistic, "dof": dof, "p_value": p, "significant": bool(p < level.alpha),
             "test": f"each chosen library term fitted by equation error apart by the magnitude (below, above its "
                     f"median) and the direction (growing, shrinking) of its regressor on the candidate's replay; "
-                    f"the four values against their coloured-residual covariance (Wald, chi-squared with {dof} dof) "
-                    f"at {level.text()}: a term of the right form takes one value in all four"}
+                    f"in each half of the amplitude the growing and the shrinking value against their coloured-"
+                    f"residual covariance (instrumental variables, Wald, chi-squared with {dof} dof) at "
+                    f"{level.text()}: a term of the right form takes one value whichever way the motion goes"}
 
 
 def form_consistency(chosen, evidence, level, motion=None):
-    """The form tests of the chosen causes, :func:`split_consistency` and :func:`motion_consistency`,
-    Holm over the two at ``level`` (a cause of the right form is refused at most at the level).
+    """The form tests of the chosen causes, :func:`split_consistency` and, given ``motion`` (the library
+    regressors on the candidate's replay), :func:`motion_consistency`, Holm over the two at ``level`` (a
+    cause of the right form is refused at most at the level). :func:`select` passes no ``motion``
+    (see :func:`motion_consistency` for why), so that the split test alone decides, at the level.
 
     Returns
     -------
