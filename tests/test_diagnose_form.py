@@ -29,7 +29,7 @@ def _term(regressor, name="Cm:qhat", j=4):
     """A one-term library cause acting on coefficient j through ``regressor``."""
     s = np.zeros((len(regressor), 6, 1))
     s[:, j, 0] = regressor
-    return SimpleNamespace(sensitivities=s, params=[name], k=1, cause=SimpleNamespace(kind="aero"))
+    return SimpleNamespace(sensitivities=s, params=[name], k=1, cause=SimpleNamespace(kind="aero"), noise_design=[])
 
 
 def _angle(rng, n, width=60):
@@ -119,5 +119,5 @@ def test_form_consistency_is_holm_over_the_two_tests():
     alone = form_consistency([cause], ev, level, None)
     assert alone["motion"] is None and np.isclose(alone["p_value"], split["p_value"])
     mechanism = SimpleNamespace(sensitivities=cause.sensitivities, params=["elevator_effectiveness_minus_1"], k=1,
-                                cause=SimpleNamespace(kind="control_effectiveness"))
+                                cause=SimpleNamespace(kind="control_effectiveness"), noise_design=[])
     assert motion_consistency([mechanism], ev, motion, level) is None
