@@ -22,7 +22,7 @@ RATE_HZ = 50.0
 
 def _evidence(residual):
     """The parts of Evidence the form tests read (weights 1: residuals already in noise units)."""
-    return SimpleNamespace(residual=residual, weights=np.ones(residual.shape[1]), rate_hz=RATE_HZ)
+    return SimpleNamespace(residual=residual, weights=np.ones(residual.shape[1]), rate_hz=RATE_HZ, angle_noise=None)
 
 
 def _term(regressor, name="Cm:qhat", j=4):
