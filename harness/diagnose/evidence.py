@@ -366,7 +366,8 @@ def replayed_terms(records, replayed, evidence):
     data = records.estimation
     frame = pd.DataFrame(np.asarray(replayed, dtype=float), columns=list(records.channels))
     needed = ("alpha_rad", "beta_rad", "vt_mps", "p_radps", "q_radps", "r_radps")
-    if any(c not in frame.columns for c in needed) or len(frame) != len(data) or not np.all(np.isfinite(frame[list(needed)])):
+    if any(c not in frame.columns for c in needed) or len(frame) != len(data) or \
+            not np.all(np.isfinite(frame[list(needed)])):
         return None
     span, chord = evidence.span_m, evidence.chord_m
     controls = [c for c in records.surfaces if c in evidence.terms.columns]

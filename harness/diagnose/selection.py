@@ -36,8 +36,8 @@ values that depend on the amplitude. Wald test at the level. :func:`motion_consi
 library term apart by the amplitude and the direction of its regressor's motion in the candidate's
 replay) refuses a damping term fitted to a backlash on alpha, which the split by amplitude passes,
 but is not called: on the EFTV the equation-error residual of Cm carries a direction-dependent
-misfit of its own, and it refused true pitch-damping changes of 0.045 and 0.115 per q-hat (p = 0.007
-and 8e-6); see its docstring. A sensor cause of an
+misfit of its own, and it refused true pitch-damping changes of -1.746 and 0.045 per q-hat
+(p = 2e-4 and 0.004); see its docstring. A sensor cause of an
 air-data angle must also agree with the flight-path reconstruction, which is independent of the
 aerodynamic model (:func:`kinematic_agreement`). A candidate failing either is refused (and listed),
 and the next confirmed candidate is tried. A mismatch whose candidates are all refused is
@@ -197,7 +197,8 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
             if not t["split"]["significant"] and not (kinematic and kinematic["significant"]):
                 best = t
                 break
-            why = (f"its values differ between parts of the record ({t['split']['failed']}, p = {t['split']['p_value']:.2g})"
+            why = (f"its values differ between parts of the record ({t['split']['failed']}, "
+                   f"p = {t['split']['p_value']:.2g})"
                    if t["split"]["significant"] else
                    f"the flight-path reconstruction does not confirm it (sensor error {kinematic['kinematic'][0]:.3g} "
                    f"+- {kinematic['kinematic'][1]:.2g}, p = {kinematic['p_value']:.2g})")
@@ -458,9 +459,10 @@ def motion_consistency(chosen, evidence, motion, level):
     their coloured-residual covariance (Morelli and Klein 1997); Wald test that, in each half of the
     amplitude, the values where the motion grows and where it shrinks agree, chi-squared with 2
     degrees of freedom per term, at ``level``. (The amplitude alone is :func:`split_consistency`'s
-    test; with it in this one too, the four values of a true EFTV pitch-damping change of 0.115 per
-    q-hat beside an alpha bias, 0.19 and -0.03 +- 0.06 where the motion is small against 0.110 and
-    0.096 +- 0.006 where it is large, were refused at p = 2e-4; by direction alone p = 0.013.)
+    test; with it in this one too, measured at commit 9b61ca1, the four values of a true EFTV
+    pitch-damping change of 0.115 per q-hat beside an alpha bias, 0.19 and -0.03 +- 0.06 where the
+    motion is small against 0.110 and 0.096 +- 0.006 where it is large, were refused at p = 2e-4; by
+    direction alone p = 0.013.)
 
     The parts are read from the replay, not from the measured regressor: the direction in which a
     measured rate moves is the sign of its measured derivative, whose noise is the noise of the
@@ -474,14 +476,15 @@ def motion_consistency(chosen, evidence, motion, level):
     against -1.74 and -1.75 +- 0.008 where it is large, p = 3e-6; by instrumental variables -1.64, -1.65,
     -1.74, -1.75, p = 0.25).
 
-    Not called by :func:`select` (measured on main's records, issue 11): it refuses the backlash
-    draws on both vehicles (ARES Cm:qhat p = 4e-5, 8e-4 and 1.5e-3 over three draws; EFTV p < 1e-30),
-    passes true ARES damping changes and nominal ARES records (p = 0.17 to 0.9), but on the EFTV the
-    equation-error residual of Cm holds a direction-dependent misfit of about 0.013 per q-hat that no
-    cause of the library removes (an elevator delay in the model does not): with a true change of
-    0.045 per q-hat, 0.040 and 0.027 +- 0.005 where the motion is large, p = 0.007; of 0.115 beside an
-    alpha bias, p = 8e-6. Its residual is then not noise after the right cause, and the test does not
-    hold its level there.
+    Not called by :func:`select` (measured on the family's test-seed records, issue 11): it refuses the
+    backlash draws on both vehicles (ARES Cm:qhat p = 4e-5, 8e-4 and 1.5e-3 over three draws; EFTV
+    p < 1e-25), passes true ARES damping changes and nominal ARES records (p = 0.17 to 0.9), but on
+    the EFTV the equation-error residual of Cm holds a direction-dependent misfit of its own, largest
+    where the motion is small, that no cause of the library removes (an elevator delay in the model
+    does not; a term in dCm_model/dt, a timing offset, is z = 0.7): true changes of -1.746 and
+    +0.045 per q-hat are refused at p = 2e-4 (small-motion parts -1.79 and -2.22 +- 0.12) and
+    p = 0.004. Its residual is then not noise after the right cause, and the test does not hold its
+    level there.
 
     Parameters
     ----------
@@ -565,5 +568,6 @@ def form_consistency(chosen, evidence, level, motion=None):
     out["p_value"] = float(min(1.0, len(tests) * min(t[1] for t in tests)))
     out["significant"] = bool(any(rejected))
     out["failed"] = ", ".join(t[0] for t, bad in zip(tests, rejected) if bad) or None
-    out["test"] = "; ".join(t[2] for t in tests) + (f" (Holm over the {len(tests)} at {level.text()})" if len(tests) > 1 else "")
+    out["test"] = "; ".join(t[2] for t in tests) + (f" (Holm over the {len(tests)} at {level.text()})"
+                                                     if len(tests) > 1 else "")
     return out
