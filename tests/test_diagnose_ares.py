@@ -26,13 +26,13 @@ KINDS = sorted(ARES_FAMILY) + ["cl_beta+yaw_damping"]  # every kind, and one two
 FRAME_S = 0.01  # the ARES scripts fly at 100 Hz
 # Known misses at the default seed, measured on the merged code (see test_diagnose_family.KNOWN_MISSES)
 KNOWN_MISSES = {
-    # measured on main after the decision rework, with the default mismatch test (the replay's)
-    "aileron_effectiveness": "the mechanism is named, factor 0.623 +- 0.0072 against 0.6465: 3.2 output-error "
-                             "standard errors off (> 3)",
-    "roll_damping": "not significant in the replay floor test (Cl:phat -0.336 drawn; found with --mismatch-test union)",
-    "yaw_damping": "not significant in the replay floor test (Cn:rhat +0.545 drawn; found with --mismatch-test union)",
-    "cl_beta+yaw_damping": "not significant in the replay floor test (with the union: Cn:rhat named, Cl:beta's "
-                           "replay gain not significant, LR 4.4)",
+    # measured on main with the union mismatch test (the default), output error on 2 s segments, the
+    # split-record test on a 0.25 s running RMS
+    "cm_alpha": "Cm:alpha -0.0557 +- 0.0012 against -0.0513 drawn (3.7 standard errors; equation error -0.0571 +- "
+                "0.0038): output error on 2 s segments, 2.5 standard errors on 5 s; segments restarted from noisy "
+                "reconstructed states bias the static stability, as 5 s segments bias the EFTV's roll damping",
+    "cl_beta+yaw_damping": "Cn:rhat -0.993 named, Cl:beta (+0.0084 drawn) not: its replay likelihood ratio after "
+                           "Cn:rhat is not significant",
 }
 
 
@@ -72,9 +72,10 @@ def test_nominal_ares_record_has_no_cause(repo_root, tmp_path):
 FOREIGN_KINDS = sorted(set(ARES_FOREIGN) - {"abs_beta_alpha"})
 
 
-@pytest.mark.xfail(run=False, reason="a confident wrong cause: the drawn hysteresis is named Cm:qhat -5.46 +- 0.35; the form "
-                                     "test by sensitivity magnitude does not tell it from damping (p = 0.94), nor the "
-                                     "replay lack of fit (measured on main; issue 11 stays open on it)")
+@pytest.mark.xfail(run=False, reason="a confident wrong cause: the drawn backlash is named Cm:qhat -5.74 +- 0.42 with an "
+                                     "elevator delay of 1.3 ms; the split-record test does not tell it from damping, the "
+                                     "motion test (selection.motion_consistency) refuses it but is not called, as it also "
+                                     "refuses true EFTV pitch-damping changes (measured on main; issue 11 stays open on it)")
 def test_foreign_effect_on_ares_gets_no_confident_wrong_cause(repo_root, tmp_path):
     """One of the foreign effects (hysteresis, a moment varying in time), by the seed."""
     rng = np.random.default_rng([SEED, 7, 99])

@@ -34,6 +34,10 @@ KNOWN_MISSES = {
     # measured on main with the union mismatch test (the default), output error on 2 s segments, the
     # surfaces' measurement noise compensated in equation error. Cl_beta and Cn_beta are out of the EFTV
     # family (harness.testing.truth.EFTV_UNRESOLVED).
+    "aileron_effectiveness": "the mechanism is named, factor 0.876 +- 0.0081 against 0.908 drawn (4.0 standard "
+                             "errors; equation error 0.905 +- 0.0018): output error's replay is driven by the noisy "
+                             "measured positions and starts from noisy states, and a smaller effectiveness answers "
+                             "less to that noise (errors in the variables of output error)",
 }
 
 

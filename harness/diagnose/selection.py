@@ -329,7 +329,14 @@ def _two_group_test(s, r, group, max_lag, correction=None):
     return theta.reshape(2, k), np.sqrt(np.maximum(np.diag(cov), 0.0)).reshape(2, k), statistic, p
 
 
-SPLIT_WINDOW_S = 1.0
+# The split groups samples by the sensitivity's running RMS over this span, not by its value: grouped by
+# the measured value itself, the groups are chosen by the measurement noise, which biases both (EFTV
+# aileron pick-off noise: a true effectiveness refused). Short against the manoeuvres' pulses (1-2 s), so
+# that the split stays one of amplitude: over 1 s, the quiet spells between the ARES multistep's pulses
+# fell into the small group and true ARES aileron and rudder effectiveness were refused (p 5e-6, 0.0023);
+# over 0.25 s (10 samples at 40 Hz, 25 at 100 Hz) both pass (0.646 +- 0.0054 against 0.6465, 0.679 +-
+# 0.0093 against 0.658), and the EFTV aileron case too (p = 0.44).
+SPLIT_WINDOW_S = 0.25
 
 
 def _local_rms(values, window):
