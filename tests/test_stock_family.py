@@ -197,10 +197,9 @@ KINDS = ["null", "longitudinal", "lateral", "control", "cg", "sensor", "two", "f
 # out 2.0-4.4 % small every time (+3.8 to +5.0 standard errors over HARNESS_FAMILY_SEED 1-3, lateral and two at
 # once; the "two" case was a known miss for it). With ramps the same cases give -0.4 to +1.7 standard errors
 # (0.1-1.2 %), and "two" passes at the default seed.
-CONTROL_SPLIT = ("the elevator's effectiveness (0.659 per the equation error, truth 0.666) is confirmed by the replay "
-                 "(LR 2952) but refused by the split-record form test at p = 0.0041 (Cm:elevator p = 0.0028), with "
-                 "the ramped excitation at the default seed; over HARNESS_FAMILY_SEED 1-3 the case passes 2 of 3 with "
-                 "ramps as with steps (seed 1: lack of fit in az, which the nominal replay leaves at segment starts)")
+CONTROL_SPLIT = ("the elevator's effectiveness is named, 0.66606 +- 0.00006 against 0.66564 drawn: 0.06 % off, but "
+                 "6.8 output-error standard errors (a bound of 0.01 % is optimistic; measured with the union mismatch "
+                 "test and the 0.25 s running-RMS split, which no longer refuses it)")
 CASES = ["null", "longitudinal", "lateral",
          pytest.param("control", marks=pytest.mark.xfail(reason=CONTROL_SPLIT, strict=False)), "cg", "sensor",
          "two", "foreign"]
