@@ -25,7 +25,7 @@ EXPERIMENTS = {
     "ares": ("scripts/ares_pid_multistep.xml", "scripts/ares_pid_multisine.xml", 0.01),
 }
 WITHIN_STD = 3.0  # estimate within 3 reported standard errors of the injected value
-GAIN_MIN_PCT = 70.0  # validation RMS cut on every excited channel
+GAIN_MIN_PCT = 70.0  # validation cut of the model error (error_reduction_pct) on every excited channel
 
 def code_version():
     """The repository's commit and whether harness/ differs from it (the pipeline is under development)."""
@@ -63,7 +63,10 @@ def grade(effect, report):
            "unexplained": bool(report.get("unexplained")),
            "significant": bool(report["mismatch"]["significant"])}
     gain = report.get("gain")
-    out["excited"] = ({c: float(gain["channels"][c]["reduction_pct"]) for c in gain["excited_channels"]}
+    # the cut of the model error, the floor taken out (harness.diagnose.gain): on a channel a few floors above
+    # its floor a right extension cuts the RMS by less than 70 % (EFTV beta bias named within 1.1 standard
+    # errors: p 58 %, r 65 %, ay 66 %)
+    out["excited"] = ({c: float(gain["channels"][c]["error_reduction_pct"]) for c in gain["excited_channels"]}
                       if gain else None)
     ratios = [c.get("ratio_to_floor", math.nan) for c in report["mismatch"].get("channels", {}).values()]
     out["replay_ratio_max"] = max(ratios) if ratios else math.nan

@@ -27,7 +27,8 @@ SEED = int(os.environ.get("HARNESS_FAMILY_SEED", "20261213"))
 # Clbeta with Cnr): the family tests must stay a few minutes of `make test`
 KINDS = sorted(FAMILY) + ["pitch_damping+alpha_sensor_bias"]
 WITHIN_STD = 3.0  # estimate within 3 reported standard errors of the injected value
-GAIN_MIN_PCT = 70.0  # validation RMS cut on every excited channel
+# validation cut of the model error (the floor taken out, harness.diagnose.gain) on every excited channel
+GAIN_MIN_PCT = 70.0
 # Kinds the pipeline misses today at the default seed, measured on the merged code (issue 11 stays open on
 # them). They are not run in `make test` (each costs a diagnosis); benchmarks/diagnose_family.py draws them all.
 KNOWN_MISSES = {
@@ -43,7 +44,8 @@ KNOWN_MISSES = {
 
 def assert_found(report, effect):
     """The report names every injected cause: its kind, control or channel, the estimate within
-    3 standard errors of the truth, and at least a 70 % validation RMS cut on every excited channel."""
+    3 standard errors of the truth, and at least a 70 % validation cut of the model error (the floor taken
+    out) on every excited channel."""
     assert report["mismatch"]["significant"], report["mismatch"]
     assert report["cause"] is not None, report.get("best_candidate")
     for expected in effect.expected():
@@ -53,7 +55,7 @@ def assert_found(report, effect):
         assert abs(value - expected.value) <= WITHIN_STD * std, (expected, value, std)
     gain = report["gain"]
     for channel in gain["excited_channels"]:
-        assert gain["channels"][channel]["reduction_pct"] >= GAIN_MIN_PCT, (channel, gain["channels"][channel])
+        assert gain["channels"][channel]["error_reduction_pct"] >= GAIN_MIN_PCT, (channel, gain["channels"][channel])
 
 
 def assert_no_confident_wrong_cause(report):
