@@ -73,9 +73,9 @@ FOREIGN_KINDS = sorted(set(ARES_FOREIGN) - {"abs_beta_alpha"})
 
 
 @pytest.mark.xfail(run=False, reason="a confident wrong cause: the drawn backlash is named Cm:qhat -5.74 +- 0.42 with an "
-                                     "elevator delay of 1.3 ms; the split-record test does not tell it from damping, the "
-                                     "motion test (selection.motion_consistency) refuses it but is not called, as it also "
-                                     "refuses true EFTV pitch-damping changes (measured on main; issue 11 stays open on it)")
+                                     "elevator delay of 1.3 ms; the split-record test does not tell it from damping (a motion "
+                                     "test refused it, but also true EFTV pitch-damping changes: see "
+                                     "selection.split_consistency; issue 11 stays open on it)")
 def test_foreign_effect_on_ares_gets_no_confident_wrong_cause(repo_root, tmp_path):
     """One of the foreign effects (hysteresis, a moment varying in time), by the seed."""
     rng = np.random.default_rng([SEED, 7, 99])

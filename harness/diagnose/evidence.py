@@ -12,8 +12,7 @@ from harness.diagnose.reconstruct import model_gravity_mps2, reconstruct_angles
 from harness.diagnose.signals import CUTOFF_HZ, derivative, noise_std, smooth
 from harness.ident.terms import BASE_TERMS, TermLibrary
 
-__all__ = ["Evidence", "build_evidence", "gather_evidence", "interior", "angle_noise", "surface_noise",
-           "replayed_terms"]
+__all__ = ["Evidence", "build_evidence", "gather_evidence", "interior", "angle_noise", "surface_noise"]
 
 MACH_SPAN_MIN = 0.05  # Mach range of a record below which the library has no Mach terms
 # Samples this close to either end of the record are left out of the evidence: there the zero-phase
@@ -335,47 +334,3 @@ def gather_evidence(records, checks):
                                      records.inputs, checks.gravity_estimation_mps2, records.documented)
     evidence.table = table
     return evidence
-
-
-def replayed_terms(records, replayed, evidence):
-    """The library regressors of :attr:`Evidence.terms`, computed from a replay instead of the measured states.
-
-    A replay (:mod:`harness.diagnose.replay`) flies the model from each segment's measured initial state
-    under the recorded controls: its angles and rates carry no sensor noise after the start of a
-    segment. Regressors built from them follow the motion as the measured ones do, but their noise is
-    not the noise of the measured coefficients; a test that groups samples by how a regressor moves
-    (:func:`harness.diagnose.selection.phase_consistency`) groups by these, so that the grouping does not
-    select the residual's noise. (Grouped by the measured regressors, the rate terms' groups read the
-    noise of the measured angular acceleration: on records of the nominal ARES, Cn:rhat's two phases
-    differ at p = 1e-7.) Filtered like the measured regressors, on the evidence's samples.
-
-    Parameters
-    ----------
-    records : harness.diagnose.records.Records
-    replayed : ndarray (N, ny)
-        Outputs of a replay of the estimation record, columns ``records.channels``.
-    evidence : Evidence
-        The estimation record's evidence (its terms say which regressors; its length the samples).
-
-    Returns
-    -------
-    pandas.DataFrame or None
-        Same columns and rows as ``evidence.terms``; None when the replay lacks a state the
-        regressors need.
-    """
-    data = records.estimation
-    frame = pd.DataFrame(np.asarray(replayed, dtype=float), columns=list(records.channels))
-    needed = ("alpha_rad", "beta_rad", "vt_mps", "p_radps", "q_radps", "r_radps")
-    if any(c not in frame.columns for c in needed) or len(frame) != len(data) or \
-            not np.all(np.isfinite(frame[list(needed)])):
-        return None
-    span, chord = evidence.span_m, evidence.chord_m
-    controls = [c for c in records.surfaces if c in evidence.terms.columns]
-    library = TermLibrary(terms=[t for t in BASE_TERMS if t in evidence.terms.columns], controls=tuple(controls))
-    raw = library.fit_transform(library_inputs(data, frame, controls, records.rate_hz, span, chord))
-    terms = pd.DataFrame({c: smooth(raw[c], records.rate_hz) for c in raw.columns})
-    keep = interior(len(data), records.rate_hz)
-    terms = terms.iloc[keep].reset_index(drop=True)
-    if len(terms) != evidence.n or list(terms.columns) != list(evidence.terms.columns):
-        return None
-    return terms

@@ -28,16 +28,11 @@ likelihood ratio is evaluated at the equation-error estimate, not at the output-
 is smaller than the optimum's, so the test errs on the side of naming nothing. A candidate whose
 replay diverges is dropped with its reason.
 
-*Form* (lack of fit in equation error, :func:`form_consistency`), a condition of entry: the causes
-with the candidate are fitted apart where each sensitivity is small and where it is large
-(:func:`split_consistency`); causes of the right form have one value in both (up to their
-coloured-residual bounds), while a cause that only approximates an effect outside the library takes
-values that depend on the amplitude. Wald test at the level. :func:`motion_consistency` (each
-library term apart by the amplitude and the direction of its regressor's motion in the candidate's
-replay) refuses a damping term fitted to a backlash on alpha, which the split by amplitude passes,
-but is not called: on the EFTV the equation-error residual of Cm carries a direction-dependent
-misfit of its own, and it refused true pitch-damping changes of -1.746 and 0.045 per q-hat
-(p = 2e-4 and 0.004); see its docstring. A sensor cause of an
+*Form* (lack of fit in equation error, :func:`split_consistency`), a condition of entry: the causes
+with the candidate are fitted apart where each sensitivity is small and where it is large; causes of
+the right form have one value in both (up to their coloured-residual bounds), while a cause that only
+approximates an effect outside the library takes values that depend on the amplitude. Wald test at
+the level. A sensor cause of an
 air-data angle must also agree with the flight-path reconstruction, which is independent of the
 aerodynamic model (:func:`kinematic_agreement`). A candidate failing either is refused (and listed),
 and the next confirmed candidate is tried. A mismatch whose candidates are all refused is
@@ -58,7 +53,7 @@ from harness.diagnose.variant import replay_many
 from harness.ident.covariance import coloured_covariance
 from harness.ident.least_squares import ordinary_least_squares
 
-__all__ = ["Selection", "select", "split_consistency", "motion_consistency", "form_consistency", "MAX_CAUSES"]
+__all__ = ["Selection", "select", "split_consistency", "MAX_CAUSES"]
 
 MAX_CAUSES = 4  # forward selection stops after this many causes (each step costs one replay per candidate)
 # BIC differences below 2 are "not worth more than a bare mention" (Kass and Raftery 1995, J. Am. Stat.
@@ -192,12 +187,12 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
         passed = holm([t["p_value"] for t in trials], level)
         best = None
         for t in _entry_order([t for t, ok in zip(trials, passed) if ok]):
-            t["split"] = form_consistency(chosen + [t["hypothesis"]], candidates.evidence, level)
+            t["split"] = split_consistency(chosen + [t["hypothesis"]], candidates.evidence, level)
             kinematic = kinematic_agreement(t["causes"][-1], data, records.rate_hz, level)
             if not t["split"]["significant"] and not (kinematic and kinematic["significant"]):
                 best = t
                 break
-            why = (f"its values differ between parts of the record ({t['split']['failed']}, "
+            why = (f"its values differ between parts of the record (split by the size of the sensitivity, "
                    f"p = {t['split']['p_value']:.2g})"
                    if t["split"]["significant"] else
                    f"the flight-path reconstruction does not confirm it (sensor error {kinematic['kinematic'][0]:.3g} "
@@ -361,6 +356,12 @@ def split_consistency(chosen, evidence, level):
     error's small biases, and a true cause was refused: ARES Cn_beta, -0.040 +- 0.0016 in one half
     against +0.025 +- 0.015 in the other, p = 2e-5.)
 
+    (A second form test, each library term split also by whether its regressor's motion in the candidate's
+    replay grows or shrinks, fitted by instrumental variables, was built and dropped (commit b6ca23e): it
+    refused the ARES backlash that this test passes (p = 4e-5 to 1.5e-3 over three draws), but also true
+    EFTV pitch-damping changes of -1.746 and +0.045 per q-hat (p = 2e-4 and 0.004): the EFTV's Cm
+    equation-error residual carries a direction-dependent misfit of its own.)
+
     Parameters
     ----------
     chosen : list of Hypothesis
@@ -391,190 +392,4 @@ def split_consistency(chosen, evidence, level):
                test=f"each chosen parameter fitted by equation error apart where its sensitivity is below and "
                     f"above its median; the two values against their coloured-residual covariance (Wald, "
                     f"chi-squared with {k} dof) at {level.text()}: a cause of the right form takes one value in both")
-    return out
-
-
-def _group_test(s, r, group, parts, max_lag, tested, instruments=None, pairs=None):
-    """Parameters whose ``tested`` flag is set split in ``parts`` columns by ``group`` (n, k) of integers
-    0 .. parts-1, the others kept whole, all fitted together with their coloured-residual covariance;
-    Wald test that the values of every tested parameter agree over its parts (chi-squared with
-    (parts - 1) per tested parameter), or, with ``pairs`` (list of (part, part)), that each pair's two
-    values agree (one degree of freedom per pair and tested parameter).
-
-    With ``instruments`` (n, 6, k), the fit is by instrumental variables, each column's instrument
-    being the same column of ``instruments`` split the same way: ``theta = (Z'A)^-1 Z'r``, covariance
-    ``(Z'A)^-1 Z' Rvv Z (A'Z)^-1`` with the coloured-residual middle term (Morelli and Klein 1997), never
-    tighter than its white-noise form. Returns (values (parts, k), stds (parts, k), statistic, p-value,
-    dof); an untested parameter has its one value in every row."""
-    n, _, k = s.shape
-    z_all = s if instruments is None else instruments
-    columns, inst, where = [], [], []  # where[j] = the columns of parameter j
-    for j in range(k):
-        if tested[j]:
-            where.append(list(range(len(columns), len(columns) + parts)))
-            columns += [s[:, :, j] * (group[:, j] == g)[:, None] for g in range(parts)]
-            inst += [z_all[:, :, j] * (group[:, j] == g)[:, None] for g in range(parts)]
-        else:
-            where.append([len(columns)] * parts)
-            columns.append(s[:, :, j])
-            inst.append(s[:, :, j])
-    columns, inst = np.stack(columns, axis=2), np.stack(inst, axis=2)  # (n, 6, m)
-    m = columns.shape[2]
-    a, z = columns.reshape(-1, m), inst.reshape(-1, m)
-    za = z.T @ a
-    theta = np.linalg.lstsq(za, z.T @ r.reshape(-1), rcond=None)[0]
-    after = r - columns @ theta
-    outer = np.linalg.pinv(za)
-    zz = z.T @ z
-    white = float(np.sum(after**2)) / max(1, after.size - m) * outer @ zz @ outer.T
-    cov = outer @ zz @ coloured_covariance(inst, after, max_lag=max_lag) @ zz @ outer.T
-    # never tighter than the white-noise bound (as the candidate screen's standard errors)
-    grow = np.sqrt(np.maximum(np.diag(cov), np.diag(white)) / np.maximum(np.diag(cov), 1e-300))
-    cov = cov * np.outer(grow, grow)
-    rows = []
-    for j in range(k):
-        if tested[j]:
-            for g0, g1 in pairs or [(0, g) for g in range(1, parts)]:
-                row = np.zeros(m)
-                row[where[j][g1]], row[where[j][g0]] = 1.0, -1.0
-                rows.append(row)
-    contrast = np.array(rows)
-    statistic, p = wald_test(contrast @ theta, contrast @ cov @ contrast.T)
-    index = np.array(where).T  # (parts, k)
-    return theta[index], np.sqrt(np.maximum(np.diag(cov), 0.0))[index], statistic, p, len(rows)
-
-
-def _library_term(hypothesis):
-    """The library regressor of a one-term aero cause (``Cm:qhat`` -> ``qhat``), or None."""
-    if hypothesis.cause.kind != "aero" or hypothesis.k != 1:
-        return None
-    return hypothesis.params[0].split(":", 1)[1]
-
-
-def motion_consistency(chosen, evidence, motion, level):
-    """Whether each chosen library term takes one value whatever the motion of its regressor (a form test).
-
-    A library term is a function of the instantaneous state. An effect with memory, which the library
-    does not hold, is a function of the state's history too: a backlash on alpha moves Cm by a fixed
-    amount, of the sign of alpha's direction of travel, and passes through zero only while alpha turns
-    back through the backlash; taken for a damping term, the value the record gives it differs between
-    the samples where the motion grows and where it dies away, most where the motion is small. The
-    samples of each library term are put in four parts, by the regressor's magnitude (below or above
-    its median) and by whether the magnitude grows or shrinks, both read from the regressor computed
-    on the candidate's replay (``motion``, :func:`harness.diagnose.evidence.replayed_terms`); the causes
-    are fitted together with each library term split in its four parts (the other causes whole) and
-    their coloured-residual covariance (Morelli and Klein 1997); Wald test that, in each half of the
-    amplitude, the values where the motion grows and where it shrinks agree, chi-squared with 2
-    degrees of freedom per term, at ``level``. (The amplitude alone is :func:`split_consistency`'s
-    test; with it in this one too, measured at commit 9b61ca1, the four values of a true EFTV
-    pitch-damping change of 0.115 per q-hat beside an alpha bias, 0.19 and -0.03 +- 0.06 where the
-    motion is small against 0.110 and 0.096 +- 0.006 where it is large, were refused at p = 2e-4; by
-    direction alone p = 0.013.)
-
-    The parts are read from the replay, not from the measured regressor: the direction in which a
-    measured rate moves is the sign of its measured derivative, whose noise is the noise of the
-    measured moment coefficient, so that grouping by it selects the residual's noise (measured, on
-    records of the nominal ARES grouped by the measured regressors: Cn:rhat's two directions differ
-    at p = 1e-7, Cl:phat's at p = 0.004; by the replay, p = 0.13 and 0.83). The replay carries no
-    sensor noise after the start of each segment. For the same reason the values are fitted by
-    instrumental variables, the replayed regressor the instrument of the measured one: by least
-    squares, the noise of the measured regressor pulls the small-motion parts' values towards zero (a
-    true EFTV pitch-damping change, -1.746 per q-hat: -1.39 and -1.41 +- 0.08 where the motion is small
-    against -1.74 and -1.75 +- 0.008 where it is large, p = 3e-6; by instrumental variables -1.64, -1.65,
-    -1.74, -1.75, p = 0.25).
-
-    Not called by :func:`select` (measured on the family's test-seed records, issue 11): it refuses the
-    backlash draws on both vehicles (ARES Cm:qhat p = 4e-5, 8e-4 and 1.5e-3 over three draws; EFTV
-    p < 1e-25), passes true ARES damping changes and nominal ARES records (p = 0.17 to 0.9), but on
-    the EFTV the equation-error residual of Cm holds a direction-dependent misfit of its own, largest
-    where the motion is small, that no cause of the library removes (an elevator delay in the model
-    does not; a term in dCm_model/dt, a timing offset, is z = 0.7): true changes of -1.746 and
-    +0.045 per q-hat are refused at p = 2e-4 (small-motion parts -1.79 and -2.22 +- 0.12) and
-    p = 0.004. Its residual is then not noise after the right cause, and the test does not hold its
-    level there.
-
-    Parameters
-    ----------
-    chosen : list of Hypothesis
-    evidence : harness.diagnose.evidence.Evidence
-        The weighted evidence of the candidate screen.
-    motion : pandas.DataFrame or None
-        The library regressors on the candidate's replay, rows and columns of ``evidence.terms``.
-    level : harness.diagnose.significance.TestLevel
-
-    Returns
-    -------
-    dict or None
-        ``values`` (``{parameter: [[value, std]] * 4}`` for small-shrinking, small-growing,
-        large-shrinking, large-growing), ``statistic``, ``dof``, ``p_value``, ``significant`` (the values
-        differ at ``level``), ``test``; None without a library term whose regressor moves, or without
-        ``motion``.
-    """
-    if motion is None:
-        return None
-    w = evidence.weights
-    s = np.concatenate([h.sensitivities for h in chosen], axis=2) * w[None, :, None]
-    r = evidence.residual * w[None, :]
-    n, _, k = s.shape
-    terms = [_library_term(h) for h in chosen]  # every chosen hypothesis holds one parameter per term
-    groups = np.zeros((n, k), dtype=int)
-    tested = np.zeros(k, dtype=bool)
-    instruments = s.copy()
-    j = 0
-    for h, term in zip(chosen, terms):
-        if term is not None and term in motion.columns and h.k == 1:
-            regressor = motion[term].to_numpy(float)
-            size = np.abs(regressor)
-            coefficient = np.flatnonzero(np.any(h.sensitivities[:, :, 0] != 0, axis=0))
-            if np.ptp(size) > 0 and len(coefficient) == 1:
-                growing = np.gradient(size) > 0
-                large = size > np.median(size)
-                groups[:, j] = 2 * large + growing
-                tested[j] = len(np.unique(groups[:, j])) == 4
-                instruments[:, :, j] = 0.0
-                instruments[:, coefficient[0], j] = regressor * w[coefficient[0]]
-        j += h.k
-    if not tested.any():
-        return None
-    max_lag = max(1, int(round(MAX_LAG_S * evidence.rate_hz)))
-    # the direction of travel within each half of the amplitude (the amplitude itself is split_consistency's)
-    values, stds, statistic, p, dof = _group_test(s, r, groups, 4, max_lag, tested, instruments, pairs=[(0, 1), (2, 3)])
-    names = [p_ for h in chosen for p_ in h.params]
-    return {"values": {name: [[float(values[g, j]), float(stds[g, j])] for g in range(4)]
-                       for j, name in enumerate(names) if tested[j]},
-            "statistic": statistic, "dof": dof, "p_value": p, "significant": bool(p < level.alpha),
-            "test": f"each chosen library term fitted by equation error apart by the magnitude (below, above its "
-                    f"median) and the direction (growing, shrinking) of its regressor on the candidate's replay; "
-                    f"in each half of the amplitude the growing and the shrinking value against their coloured-"
-                    f"residual covariance (instrumental variables, Wald, chi-squared with {dof} dof) at "
-                    f"{level.text()}: a term of the right form takes one value whichever way the motion goes"}
-
-
-def form_consistency(chosen, evidence, level, motion=None):
-    """The form tests of the chosen causes, :func:`split_consistency` and, given ``motion`` (the library
-    regressors on the candidate's replay), :func:`motion_consistency`, Holm over the two at ``level`` (a
-    cause of the right form is refused at most at the level). :func:`select` passes no ``motion``
-    (see :func:`motion_consistency` for why), so that the split test alone decides, at the level.
-
-    Returns
-    -------
-    dict
-        :func:`split_consistency`'s dict (its ``magnitude`` block), with ``motion`` (the other test's dict,
-        or None), ``p_value`` (the Holm-adjusted p-value of the two: the smallest times their number),
-        ``significant`` (either rejects, Holm), ``failed`` (which test rejected, for the report) and
-        ``test`` (the sentence of both).
-    """
-    out = split_consistency(chosen, evidence, level)
-    moving = motion_consistency(chosen, evidence, motion, level)
-    tests = [("split by the size of the sensitivity", out["p_value"], out["test"])]
-    if moving is not None:
-        tests.append(("split by the motion of the regressor in the replay", moving["p_value"], moving["test"]))
-    rejected = holm([t[1] for t in tests], level)
-    out["motion"] = moving
-    out["split_p_value"] = out["p_value"]
-    out["p_value"] = float(min(1.0, len(tests) * min(t[1] for t in tests)))
-    out["significant"] = bool(any(rejected))
-    out["failed"] = ", ".join(t[0] for t, bad in zip(tests, rejected) if bad) or None
-    out["test"] = "; ".join(t[2] for t in tests) + (f" (Holm over the {len(tests)} at {level.text()})"
-                                                     if len(tests) > 1 else "")
     return out
