@@ -144,14 +144,15 @@ def _noise_jacobian(evidence, source):
     return evidence.d_control[source[:-len("_rad")]]
 
 
-def noise_correction(hypothesis, evidence):
-    """``(C2, C1)``: what the reconstructed angles' error adds, in expectation, to ``A'A`` and takes from
-    ``A'z`` of the weighted fit (zero without a noise design or without :attr:`Evidence.angle_noise`)."""
-    k = hypothesis.k
+def noise_correction(noise_design, k, evidence):
+    """``(C2, C1)``: what the errors of the reconstructed angles and the surface readings add, in
+    expectation, to ``A'A`` and take from ``A'z`` of a weighted fit of ``k`` parameters whose regressors
+    move with them as ``noise_design`` says (:attr:`Hypothesis.noise_design`); zero without a design or
+    without :attr:`Evidence.angle_noise`."""
     c2, c1 = np.zeros((k, k)), np.zeros(k)
     noise = evidence.angle_noise or {}
     w2 = evidence.weights**2
-    for angle, d, regressor in hypothesis.noise_design:
+    for angle, d, regressor in noise_design:
         if angle not in noise:
             continue
         m2 = noise[angle]["filtered" if regressor == "filtered" else "raw"]
@@ -198,7 +199,7 @@ def fit(hypothesis, evidence, coloured=True):
     z = r.reshape(-1)
     rss0 = float(z @ z)
     m = a.T @ a
-    c2, c1 = noise_correction(hypothesis, evidence)
+    c2, c1 = noise_correction(hypothesis.noise_design, hypothesis.k, evidence)
     if np.any(c2) or np.any(c1):
         # a regressor whose power the noise would claim almost whole carries no information: keep a share
         share = float(np.max(np.real(np.linalg.eigvals(np.linalg.pinv(m) @ c2)))) if np.any(m) else 0.0

@@ -41,7 +41,6 @@ and the next confirmed candidate is tried. A mismatch whose candidates are all r
 
 import dataclasses
 from dataclasses import dataclass, field
-from types import SimpleNamespace
 
 import numpy as np
 from scipy import stats
@@ -384,8 +383,8 @@ def split_consistency(chosen, evidence, level):
     magnitude = _local_rms(np.sqrt(np.sum(s**2, axis=1)), max(1, int(round(SPLIT_WINDOW_S * evidence.rate_hz))))
     large = (magnitude > np.median(magnitude, axis=0)[None, :]).astype(int)
     names = [p for h in chosen for p in h.params]
-    grouped = SimpleNamespace(k=2 * k, noise_design=_grouped_noise(chosen, large))
-    values, stds, statistic, p = _two_group_test(s, r, large, max_lag, noise_correction(grouped, evidence))
+    correction = noise_correction(_grouped_noise(chosen, large), 2 * k, evidence)
+    values, stds, statistic, p = _two_group_test(s, r, large, max_lag, correction)
     out = {"magnitude": {"values": {name: [[float(values[g, j]), float(stds[g, j])] for g in (0, 1)]
                                     for j, name in enumerate(names)}, "statistic": statistic, "p_value": p}}
     out.update(dof=k, p_value=p, significant=bool(p < level.alpha),
