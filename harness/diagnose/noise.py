@@ -22,6 +22,7 @@ white noise both estimate the same level.
 
 import numpy as np
 from scipy.signal import butter, lfilter, sosfiltfilt, sosfreqz
+from scipy.stats import median_abs_deviation
 
 from harness.diagnose.signals import noise_std
 
@@ -91,8 +92,7 @@ def record_noise(values, rate_hz, cutoff_hz=NOISE_CUTOFF_HZ):
     residual = v - sosfiltfilt(sos, v)
     _, h = sosfreqz(sos, worN=4096, fs=rate_hz)
     kept = float(np.mean((1.0 - np.abs(h) ** 2) ** 2))
-    mad = np.median(np.abs(residual - np.median(residual))) * 1.4826
-    return float(mad / np.sqrt(kept))
+    return float(median_abs_deviation(residual, scale="normal") / np.sqrt(kept))
 
 
 def channel_noise(data, documented=None, inputs=()):
