@@ -4,7 +4,11 @@ Measures, never passes or fails. CPU time (user + system) is the measure: wall t
 machine moves by a factor of two between runs of the same command. In one program:
 
 1. the unit: CPU time of ``harness.run.run_script(scripts/eftv_pid_mach135.xml)`` (the ~90 s
-   estimation experiment, nominal model) in this process, median of ``--plain-repeat`` runs;
+   estimation experiment, nominal model) in this process, ``--plain-repeat`` runs before the first
+   diagnosis and after each (this machine's speed moves by a factor of up to two within a minute: a
+   loop of plain runs went from 0.29 to 0.17 s and back), so the unit is measured on both sides of
+   what it divides; the cost is the median over the diagnoses of each one's CPU over the median of the
+   plain runs just before and just after it;
 2. truth records with one hidden effect (default: pitch damping -1.2; ``--kind null`` for
    none): estimation on that script, validation on the Mach 2 script (flying them is not part
    of the cost);
@@ -30,6 +34,10 @@ machine moves by a factor of two between runs of the same command. In one progra
    the replays each stage flew in this process (harness.diagnose.variant.replays_flown; those of
    the output-error pool, started for two parameters or more, are not in it).
 
+   ``--blas-threads N`` sets the threads of numpy's BLAS inside the diagnosis
+   (``harness.diagnose.pipeline.BLAS_THREADS``; default: the pipeline's own, one; 0: no limit), for
+   the A/B against OpenBLAS's default of one thread per core.
+
    ``--profile N`` also runs one diagnosis under cProfile and prints its N costliest calls
    (this process only; the output-error workers are not in it).
 
@@ -48,6 +56,7 @@ Usage::
 """
 
 import argparse
+import importlib
 import json
 import re
 import resource
@@ -211,7 +220,9 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3, help="diagnoses timed in this process")
     parser.add_argument("--workers", type=int, default=2, help="processes inside the diagnosis")
-    parser.add_argument("--plain-repeat", type=int, default=5, help="plain runs timed")
+    parser.add_argument("--plain-repeat", type=int, default=2, help="plain runs timed before the first diagnosis and after each")
+    parser.add_argument("--blas-threads", type=int, default=None,
+                        help="BLAS threads inside the diagnosis (default: the pipeline's BLAS_THREADS)")
     parser.add_argument("--kind", default="pitch_damping", help="hidden effect kind, or 'null'")
     parser.add_argument("--size", type=float, default=-1.2)
     parser.add_argument("--control", default=None)
@@ -231,11 +242,16 @@ def main(argv=None):
 
     version = code_version()
     print(f"code: {version}")
+    if args.blas_threads is not None:
+        pipeline = importlib.import_module("harness.diagnose.pipeline")
+        pipeline.BLAS_THREADS = args.blas_threads or None  # 0: no limit (threadpoolctl)
+        print(f"BLAS threads inside the diagnosis: {args.blas_threads}")
     plain = plain_run_cpu(args.plain_repeat)
     unit = statistics.median(plain)
     print(f"plain run of {ESTIMATION_SCRIPT}: median {unit:.3f} s CPU of {args.plain_repeat} "
           f"({', '.join(f'{t:.3f}' for t in plain)})")
-    figures = {"code": version, "plain_cpu_s": plain, "unit_cpu_s": unit, "workers": args.workers}
+    figures = {"code": version, "plain_cpu_s": [plain], "unit_cpu_s": unit, "workers": args.workers,
+               "blas_threads": args.blas_threads}
     with tempfile.TemporaryDirectory(prefix="bench-cost-") as scratch:
         scratch = Path(scratch)
         root = REPO
@@ -251,10 +267,16 @@ def main(argv=None):
         lines = []
         for i in range(args.repeat):
             total, phases, lines = timed_diagnose(est, val, args.workers, scratch / f"diag_{i}")
-            runs.append({**total, "phases_cpu_s": phases})
+            after = plain_run_cpu(args.plain_repeat)  # the unit on both sides of each diagnosis (module docstring)
+            unit_here = statistics.median(figures["plain_cpu_s"][-1] + after)
+            figures["plain_cpu_s"].append(after)
+            runs.append({**total, "phases_cpu_s": phases, "unit_cpu_s": unit_here})
             print(f"diagnose {i + 1}/{args.repeat} ({args.workers} workers): {total['cpu_s']:.2f} s CPU = "
-                  f"{total['cpu_s'] / unit:.1f} plain runs; {total['wall_s']:.2f} s wall; {total['oe']} of output error; "
-                  f"cause {total['cause']}")
+                  f"{total['cpu_s'] / unit_here:.1f} plain runs of {unit_here:.3f} s; {total['wall_s']:.2f} s wall; "
+                  f"{total['oe']} of output error; cause {total['cause']}")
+        if runs:
+            unit = statistics.median(r["unit_cpu_s"] for r in runs)
+            figures["unit_cpu_s"] = unit
         print("\n".join(f"  log: {line}" for line in lines))
         if args.profile:
             import cProfile
@@ -272,6 +294,7 @@ def main(argv=None):
                 print("\n".join(line for line in text.getvalue().splitlines() if line.strip())[:7000])
         if runs:
             median = statistics.median(r["cpu_s"] for r in runs)
+            ratio = statistics.median(r["cpu_s"] / r["unit_cpu_s"] for r in runs)
             print(f"\n{'phase':<16} {'CPU s':>9} {'plain runs':>11} {'share':>6} {'replays':>8}")
             for name in runs[0]["phases_cpu_s"]:
                 t = statistics.median(r["phases_cpu_s"].get(name, 0.0) for r in runs)
@@ -279,9 +302,11 @@ def main(argv=None):
             print(f"{'total':<16} {median:>9.2f} {median / unit:>11.1f} {'':>7} {sum(REPLAYS.values()):>8d}")
             print("(replays: flown in this process in the last diagnosis; the output-error pool's are not counted)")
             wall = statistics.median(r["wall_s"] for r in runs)
-            print(f"\ncost: {median / unit:.1f} plain runs of CPU per diagnosis (aim: at most 30), "
-                  f"{wall:.2f} s wall = {wall / unit:.1f} plain runs; {args.workers} workers, median of {args.repeat}")
-            figures.update({"diagnoses": runs, "ratio_cpu": median / unit, "replays_in_process": dict(REPLAYS)})
+            print(f"(phase table: median CPU over the diagnoses, in plain runs of the median unit {unit:.3f} s)")
+            print(f"\ncost: {ratio:.1f} plain runs of CPU per diagnosis (aim: at most 30; median over the diagnoses of "
+                  f"each one's CPU over its own unit), {wall:.2f} s wall = {wall / unit:.1f} plain runs; "
+                  f"{args.workers} workers, median of {args.repeat}")
+            figures.update({"diagnoses": runs, "ratio_cpu": ratio, "replays_in_process": dict(REPLAYS)})
 
         lengths = [float(v) for v in args.lengths.split(",") if v.strip()]
         if lengths:

@@ -18,8 +18,8 @@
 
 Every decision is a statistical test at the stated false-alarm rate ``alpha``
 (:mod:`harness.diagnose.significance`). The mismatch of the record is significant when the replay
-floor test (Holm over the channels) rejects at ``alpha`` (``mismatch_test="replay"``, the default), or,
-with ``mismatch_test="union"``, when the replay test or the equation-error screen of the candidates
+floor test (Holm over the channels) rejects at ``alpha`` (``mismatch_test="replay"``), or,
+with ``mismatch_test="union"`` (the default), when the replay test or the equation-error screen of the candidates
 (Holm over the candidates) rejects, each at ``alpha / 2`` (Bonferroni), the screen counting only when
 the replayed outputs confirm one of its candidates (:func:`harness.diagnose.mismatch.confirm`), so that
 a record of the nominal model is called mismatched, and can get a cause, at most at rate ``alpha``.
@@ -29,6 +29,12 @@ candidate enters when the replayed outputs confirm it (likelihood ratio at ``alp
 step's candidates); the chosen causes must take the same values in both halves of the record
 (Wald at ``alpha``) and output error must tell each parameter from zero (Holm at ``alpha``), else the
 mismatch is "unexplained".
+
+The diagnosis runs its linear algebra on one BLAS thread (:data:`BLAS_THREADS`): its parallelism is its
+``workers`` processes, and OpenBLAS's own threads on a small machine spin beside them, doubling the
+CPU time of the matrix stages (the derivatives cross-check, the coloured-residual bounds) for no gain in
+wall time (benchmarks/diagnose_cost.py: 37.9 plain runs of CPU per diagnosis with the default threads,
+20.3 with one, the same 7-8 s wall).
 """
 
 import time
@@ -36,6 +42,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
+from threadpoolctl import threadpool_limits
 
 from harness.diagnose.checks import run_checks
 from harness.diagnose.derivatives import compare_derivatives
@@ -50,7 +57,9 @@ from harness.diagnose.selection import select
 from harness.diagnose.significance import DEFAULT_ALPHA, TestLevel
 from harness.errors import HarnessError
 
-__all__ = ["Diagnosis", "diagnose", "summary_lines"]
+__all__ = ["BLAS_THREADS", "Diagnosis", "diagnose", "summary_lines"]
+
+BLAS_THREADS = 1  # threads of numpy's BLAS inside a diagnosis (module docstring)
 
 
 @dataclass
@@ -85,6 +94,11 @@ def diagnose(aircraft, measured, validation=None, root=None, out=None, workers=2
     Nothing is written to ``out`` unless the whole diagnosis succeeds (a temporary folder beside it
     is renamed at the end). Returns the :class:`Diagnosis`.
     """
+    with threadpool_limits(limits=BLAS_THREADS, user_api="blas"):
+        return _diagnose(aircraft, measured, validation, root, out, workers, seed, log, alpha, mismatch_test)
+
+
+def _diagnose(aircraft, measured, validation, root, out, workers, seed, log, alpha, mismatch_test):
     level = TestLevel(alpha)
     out = check_out(out)
     step = _Progress(log)
