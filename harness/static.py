@@ -173,11 +173,16 @@ class StaticModel:
 
     def read(self, prop):
         """Value of any property of the current state."""
-        try:  # each node looked up once (equation error reads a dozen per sample, 500 000 per record)
-            return self._nodes[prop]()
+        return self.reader(prop)()
+
+    def reader(self, prop):
+        """A function of no argument returning the property's value in the current state (its node looked
+        up once: equation error reads a dozen per sample, 500 000 per record)."""
+        try:
+            return self._nodes[prop]
         except KeyError:
             node = self.fdm.get_property_manager().get_node(prop, False)
             if node is None:
                 raise InputError(f"{self.where}: unknown property '{prop}'") from None
             self._nodes[prop] = node.get_double_value
-            return node.get_double_value()
+            return node.get_double_value

@@ -303,3 +303,20 @@ def test_broyden_sensitivities_reach_the_same_optimum_with_fewer_simulations():
     assert np.all(np.abs(again.theta_ - broyden.theta_) < 0.05 * central.std_)
     with pytest.raises(Exception, match="initial_sensitivities"):
         OutputError(model, theta0, names=NAMES, initial_sensitivities=broyden.sensitivities_).fit(z)
+
+
+@pytest.mark.parametrize("n", [1, 2, 37, 1200])
+def test_propagate_matches_the_recursion(n):
+    """The doubling scan gives the states of x(k+1) = Phi x(k) + w(k) step by step, round-off apart,
+    for a lightly damped oscillator (poles at 0.999 +- 0.03j) and a slightly unstable one."""
+    from harness.ident.models import propagate
+
+    rng = np.random.default_rng(7)
+    for radius in (0.999, 1.002):
+        phi = radius * np.array([[np.cos(0.03), -np.sin(0.03)], [np.sin(0.03), np.cos(0.03)]])
+        x0, drive = rng.normal(size=2), rng.normal(size=(n - 1, 2))
+        expected = [x0]
+        for w in drive:
+            expected.append(phi @ expected[-1] + w)
+        expected = np.array(expected)
+        np.testing.assert_allclose(propagate(phi, x0, drive), expected, rtol=0, atol=1e-11 * np.abs(expected).max())

@@ -184,3 +184,27 @@ def test_coloured_covariance_against_double_sum_with_segments():
     m_inv = np.linalg.inv(sum(s[i].T @ w @ s[i] for i in range(n)))
     np.testing.assert_allclose(coloured_covariance(s, v, w, segments=[20, 30]), m_inv @ middle @ m_inv,
                                rtol=1e-9, atol=1e-14)
+
+
+@pytest.mark.parametrize("max_lag", [0, 3, 25])
+def test_coloured_covariance_against_double_sum_with_a_lag_limit(max_lag):
+    """With a lag limit, the double sum keeps |i - j| <= max_lag (one segment longer than the limit,
+    one shorter); the autocorrelation is pooled within the segments over the same lags."""
+    from harness.ident.covariance import coloured_covariance
+
+    rng = np.random.default_rng(5)
+    n, ny, npar = 61, 3, 2
+    s = rng.normal(size=(n, ny, npar))
+    v = rng.normal(size=(n, ny))
+    segs = [(0, 8), (8, 61)]
+    r = {}
+    for a0, a1 in segs:
+        for i in range(a0, a1):
+            for j in range(a0, a1):
+                if abs(i - j) <= max_lag:
+                    r[i - j] = r.get(i - j, 0.0) + np.outer(v[i], v[j]) / n
+    middle = sum(s[i].T @ r[i - j] @ s[j] for a0, a1 in segs for i in range(a0, a1) for j in range(a0, a1)
+                 if abs(i - j) <= max_lag)
+    m_inv = np.linalg.inv(sum(s[i].T @ s[i] for i in range(n)))
+    np.testing.assert_allclose(coloured_covariance(s, v, max_lag=max_lag, segments=[8, 53]), m_inv @ middle @ m_inv,
+                               rtol=1e-9, atol=1e-14)

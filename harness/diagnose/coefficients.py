@@ -162,12 +162,17 @@ class ModelEvaluator:
         if "thrust_n" in self.controls.columns and self.model.fdm.get_property_manager().hasNode(THRUST_PROPERTY):
             thrust = self.controls["thrust_n"].to_numpy(dtype=float) / units.LBF_TO_N
         rows = np.empty((len(self.states), len(COEFFICIENTS) + 4))
-        read = self.model.read
+        read_node = self.model.reader
         set_state, coefficients = self.model.set_state, self.model.coefficients
         engine_frames = self._engine_frames()
         if engine_frames and not self._settled:
             self._settle(names, positions, thrust)
         run = self.model.fdm.run
+        # the readers of the non-aerodynamic moments and forces, looked up once (not per sample)
+        moments = [(read_node(f"moments/{axis}-total-lbsft"), read_node(f"moments/{axis}-aero-lbsft"), read_node(length))
+                   for axis, length in (("l", "metrics/bw-ft"), ("m", "metrics/cbarw-ft"), ("n", "metrics/bw-ft"))]
+        forces = [(read_node(f"forces/fb{a}-total-lbs"), read_node(f"forces/fb{a}-aero-lbs")) for a in "xyz"]
+        qbar_psf, area_sqft = read_node("aero/qbar-psf"), read_node("metrics/Sw-sqft")
         for i in range(len(rows)):
             controls = dict(zip(names, positions[i]))
             if control_override:
@@ -182,17 +187,16 @@ class ModelEvaluator:
             rows[i, : len(COEFFICIENTS)] = [c[k] for k in COEFFICIENTS]
             # the gyros see every moment: the propulsion and external ones (engine torque, thrust line) join the
             # model's moment coefficients (zero for a model without them)
-            for k, (axis, length) in enumerate((("l", "metrics/bw-ft"), ("m", "metrics/cbarw-ft"), ("n", "metrics/bw-ft"))):
-                extra = read(f"moments/{axis}-total-lbsft") - read(f"moments/{axis}-aero-lbsft")
+            for k, (total, aero, length) in enumerate(moments):
+                extra = total() - aero()
                 if extra:
-                    rows[i, 3 + k] += extra / (read("aero/qbar-psf") * read("metrics/Sw-sqft") * read(length))
+                    rows[i, 3 + k] += extra / (qbar_psf() * area_sqft() * length())
             for _ in range(engine_frames):  # the engines advance one sample interval (the rigid body is set again)
                 run()
             rows[i, len(COEFFICIENTS)] = c["qbar_pa"]
             # non-aerodynamic body forces (thrust, external reactions) over qbar S: the accelerometers see them
-            qs = read("aero/qbar-psf") * read("metrics/Sw-sqft")
-            rows[i, len(COEFFICIENTS) + 1:] = [(read(f"forces/fb{a}-total-lbs") - read(f"forces/fb{a}-aero-lbs")) / qs
-                                               for a in "xyz"]
+            qs = qbar_psf() * area_sqft()
+            rows[i, len(COEFFICIENTS) + 1:] = [(total() - aero()) / qs for total, aero in forces]
         return pd.DataFrame(rows, columns=list(COEFFICIENTS) + ["qbar_pa", "CX_other", "CY_other", "CZ_other"])
 
     def _settle(self, names, positions, thrust):

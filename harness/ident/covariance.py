@@ -29,7 +29,7 @@ Morelli and Klein for equation error with coloured residuals.
 from __future__ import annotations
 
 import numpy as np
-from scipy.signal import fftconvolve
+from scipy.fft import next_fast_len
 
 __all__ = ["residual_autocorrelation", "coloured_covariance", "fisher_information"]
 
@@ -91,7 +91,9 @@ def fisher_information(sensitivities: np.ndarray, weight: np.ndarray) -> np.ndar
     ndarray, shape (np, np)
     """
     s = np.asarray(sensitivities, dtype=float)
-    return np.einsum("iap,ab,ibq->pq", s, np.asarray(weight, dtype=float), s)
+    npar = s.shape[-1]
+    weighted = np.asarray(weight, dtype=float) @ s  # W S(i), (N, ny, np)
+    return s.reshape(-1, npar).T @ weighted.reshape(-1, npar)
 
 
 def coloured_covariance(
@@ -105,7 +107,7 @@ def coloured_covariance(
 
     Objective: ``Cov = M^-1 [sum_i sum_j S(i)^T W Rvv(i-j) W S(j)] M^-1``
     (Morelli & Klein, NASA CR-194893, 1994; Morelli & Klein, JGCD 1997;
-    Klein & Morelli 2006, ch. 5 and 6). The double sum is evaluated as a convolution with FFTs, so the
+    Klein & Morelli 2006, ch. 5 and 6). The double sum is evaluated with FFTs (Parseval), so the
     cost grows as N log N.
 
     Parameters
@@ -142,34 +144,42 @@ def coloured_covariance(
     bounds = np.cumsum([0] + lengths)
     longest = max(lengths)
     # pooled autocorrelation over segments, lags -L..L (L: max_lag, or all lags of the longest segment);
-    # only the kept lags are formed (a (2N-1, ny, ny) array of all of them is 140 MB at N = 72 000, ny = 11)
+    # only the kept lags are formed (a (2N-1, ny, ny) array of all of them is 140 MB at N = 72 000, ny = 11).
+    # Both sums go through FFTs of length >= segment + lag (no wrap-around): the autocorrelation as the
+    # inverse transform of V(f) V(f)^H, the double sum by Parseval as sum_f G(f)^H R(f) G(f)
     top = longest - 1 if max_lag is None else min(int(max_lag), longest - 1)
     rvv = np.zeros((2 * top + 1, ny, ny))
     for a0, a1 in zip(bounds[:-1], bounds[1:]):
-        vs = v[a0:a1]
         seg = a1 - a0
-        for k in range(min(top, seg - 1) + 1):
-            block = vs[k:].T @ vs[: seg - k]  # [a, b] = sum_m v_a(m + k) v_b(m)
-            if k:
-                rvv[top + k] += block
-            rvv[top - k] += block.T  # Rvv(-k)[a, b] = Rvv(k)[b, a]
+        lag = min(top, seg - 1)
+        size = next_fast_len(seg + lag, real=True)
+        spectrum = np.fft.rfft(v[a0:a1], size, axis=0)  # (F, ny)
+        # c[k, a, b] = sum_m v_a(m + k) v_b(m)
+        c = np.fft.irfft(spectrum[:, :, None] * np.conj(spectrum[:, None, :]), size, axis=0)[: lag + 1]
+        rvv[top : top + lag + 1] += c
+        rvv[top - lag : top][::-1] += np.transpose(c[1:], (0, 2, 1))  # Rvv(-k)[a, b] = Rvv(k)[b, a]
     rvv /= n
     m_inv = np.linalg.pinv(fisher_information(s, w))
-    g = np.einsum("ab,ibp->iap", w, s)  # W S(i), shape (N, ny, np)
+    g = w @ s  # W S(i), shape (N, ny, np)
     middle = np.zeros((npar, npar))
     for a0, a1 in zip(bounds[:-1], bounds[1:]):
         seg = a1 - a0
         lag = min(top, seg - 1)
-        r_use = rvv[top - lag : top + lag + 1]
-        gs = g[a0:a1]
-        for a in range(ny):
-            for b in range(ny):
-                r_ab = r_use[:, a, b]
-                if not np.any(r_ab):
-                    continue
-                # y(i) = sum_j r_ab(i - j) g_b(j): full convolution (r_ab from lag -L), keep i = 0..seg-1
-                conv = fftconvolve(r_ab[:, None], gs[:, b, :], mode="full", axes=0)[lag : lag + seg]
-                middle += gs[:, a, :].T @ conv
+        size = next_fast_len(seg + lag, real=True)
+        circular = np.zeros((size, ny, ny))  # Rvv at lags 0..lag, then -lag..-1 at the end
+        circular[: lag + 1] = rvv[top : top + lag + 1]
+        if lag:
+            circular[size - lag :] = rvv[top - lag : top]
+        r_f = np.fft.rfft(circular, axis=0)  # (F, ny, ny)
+        g_f = np.fft.rfft(g[a0:a1], size, axis=0)  # (F, ny, np)
+        weight = np.full(len(g_f), 2.0)  # the one-sided spectrum counts each pair of bins once
+        weight[0] = 1.0
+        if size % 2 == 0:
+            weight[-1] = 1.0
+        # sum_i sum_j g(i)^T Rvv(i - j) g(j) = (1/size) sum_f weight g_f^H R_f g_f
+        product = (r_f @ g_f).reshape(-1, npar)
+        weighted = (g_f * weight[:, None, None]).reshape(-1, npar)
+        middle += np.real(np.conj(weighted).T @ product) / size
     middle = 0.5 * (middle + middle.T)
     cov = m_inv @ middle @ m_inv
     return 0.5 * (cov + cov.T)

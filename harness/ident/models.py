@@ -37,7 +37,7 @@ from scipy.linalg import expm
 
 from harness.errors import InputError, SimulationError
 
-__all__ = ["LinearStateSpaceModel", "discretise", "delay_signal"]
+__all__ = ["LinearStateSpaceModel", "discretise", "delay_signal", "propagate"]
 
 
 def delay_signal(time_s, signal, delay_s: float) -> np.ndarray:
@@ -110,6 +110,38 @@ def discretise(a: np.ndarray, b: np.ndarray, dt_s: float, hold: str = "zoh"):
         e = expm(m * dt_s)
         return e[:nx, :nx], e[:nx, nx : nx + nu], e[:nx, nx + nu :]
     raise InputError(f"discretise: hold: expected 'zoh' or 'foh', got {hold!r}")
+
+
+def propagate(phi, x0, drive):
+    """States of ``x(k+1) = Phi x(k) + w(k)`` from ``x(0) = x0``, by a doubling scan.
+
+    Objective: ``x(k) = sum_j Phi^(k-j) z(j)`` with ``z(0) = x0``, ``z(j) = w(j-1)``, summed in
+    ceil(log2 N) vectorised passes (pass s adds ``Phi^(2^s)`` times the partial sums 2^s samples
+    earlier: Hillis & Steele 1986) instead of a Python loop over the samples; the same sums in another
+    order (round-off apart).
+
+    Parameters
+    ----------
+    phi : ndarray, shape (nx, nx)
+        Transition matrix over one sample.
+    x0 : ndarray, shape (nx,)
+        Initial state [state units].
+    drive : ndarray, shape (N - 1, nx)
+        What the inputs add over each sample, ``w(k)`` [state units].
+
+    Returns
+    -------
+    ndarray, shape (N, nx)
+    """
+    z = np.vstack([np.asarray(x0, float)[None, :], np.asarray(drive, float)])
+    power = np.asarray(phi, float)
+    shift = 1
+    while shift < len(z):
+        z[shift:] += z[:-shift] @ power.T
+        shift *= 2
+        if shift < len(z):  # (the last power is not needed: an unstable Phi would overflow in it)
+            power = power @ power
+    return z
 
 
 class LinearStateSpaceModel:
@@ -258,15 +290,11 @@ class LinearStateSpaceModel:
         start = 0
         lim = self.divergence_limit
         for iseg, length in enumerate(self.segments):
-            xk = x0[iseg].copy()
             us = u_s[start : start + length]
-            du = np.diff(us, axis=0) if self.hold == "foh" else None
-            for k in range(length):
-                x[start + k] = xk
-                if k + 1 < length:
-                    xk = phi @ xk + g0 @ us[k]
-                    if du is not None:
-                        xk = xk + g1 @ du[k]
+            drive = us[:-1] @ g0.T  # what the inputs add over each sample
+            if self.hold == "foh":
+                drive += np.diff(us, axis=0) @ g1.T
+            x[start : start + length] = propagate(phi, x0[iseg], drive)
             if not np.all(np.abs(x[start : start + length]) < lim):
                 raise SimulationError(
                     f"LinearStateSpaceModel: segment {iseg}: state exceeded {lim:g} (unstable model; "
