@@ -14,7 +14,8 @@ times. For each configuration:
 * marginal CPU per case = (cpu(N2) - cpu(N1)) / (N2 - N1) and the fixed CPU (start-up: imports,
   pool or cluster, consolidation) apart;
 * per-case overhead = marginal CPU per case / CPU of one in-process run of the same case
-  (:func:`harness.run.run_script`, median of ``--repeat``) - 1; aim of issue 15: under 5 %.
+  (:func:`harness.run.run_script`, three runs after each of that configuration's sweeps, median) - 1;
+  aim of issue 15: under 5 %.
 
 The runner's own per-case overhead is also measured in this one process, free of interpreter,
 pool and pickling costs (``--in-process-only`` measures nothing else): a sweep of the larger
@@ -211,9 +212,11 @@ def main(argv=None):
         if args.json:
             Path(args.json).write_text(json.dumps({"in_process": inproc}, indent=1) + "\n")
         return 0
-    one_case = in_process_cpu(script, root, args.end_s, args.repeat)
     wall = {(name, n): [] for name in configs for n in counts}
     cpu = {(name, n): [] for name in configs for n in counts}
+    # the in-process reference is timed right after every sweep (3 runs): this machine's speed moves by up to
+    # a factor of two within a minute, and a reference timed once before moved the overhead by tens of per cent
+    reference = {name: [] for name in configs}
     with tempfile.TemporaryDirectory(prefix="bench-sweep-") as scratch:
         specs = {n: write_spec(Path(scratch) / f"spec{n}.toml", script, root, n, args.end_s) for n in counts}
         runs = [(name, n) for name in configs for n in counts]
@@ -222,8 +225,12 @@ def main(argv=None):
                 w, c = sweep_cpu(specs[n], Path(scratch) / f"out_{rep}_{k}", configs[name])
                 wall[(name, n)].append(w)
                 cpu[(name, n)].append(c)
+                reference[name].append(in_process_cpu(script, root, args.end_s, 3))
     n1, n2 = counts
-    print(f"\none in-process run of a case (run_script): {1000 * one_case:.1f} ms CPU (median of {args.repeat})")
+    one_case = statistics.median(t for times in reference.values() for t in times)
+    print(f"\none in-process run of a case (run_script): {1000 * one_case:.1f} ms CPU (median over the sweeps of the "
+          f"median of 3 runs after each; {1000 * min(min(t) for t in reference.values()):.1f} to "
+          f"{1000 * max(max(t) for t in reference.values()):.1f} ms)")
     print(f"\n{'configuration':<30} {'wall s @' + str(n2):>10} {'speed-up':>8} {'CPU s @' + str(n1):>10} "
           f"{'CPU s @' + str(n2):>10} {'ms CPU/case':>11} {'fixed CPU s':>11} {'overhead':>9} {'cores used':>10}")
     base = statistics.median(wall[("local pool, 1 worker", n2)])
@@ -233,7 +240,7 @@ def main(argv=None):
         c1, c2 = statistics.median(cpu[(name, n1)]), statistics.median(cpu[(name, n2)])
         per_case = (c2 - c1) / (n2 - n1)
         fixed = c1 - per_case * n1
-        overhead = per_case / one_case - 1.0
+        overhead = per_case / statistics.median(reference[name]) - 1.0  # against the runs beside its own sweeps
         busy = c2 / w2
         print(f"{name:<30} {w2:>10.2f} {base / w2:>8.2f} {c1:>10.2f} {c2:>10.2f} {1000 * per_case:>11.1f} "
               f"{fixed:>11.2f} {100 * overhead:>8.1f}% {busy:>10.2f}")
