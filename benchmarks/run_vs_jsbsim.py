@@ -12,13 +12,16 @@ so that both write the same CSV rows; ``--end`` stops it at the same frame as ``
 
 Each measurement is the CPU time (user + system) of one child process, read with
 ``resource.getrusage(RUSAGE_CHILDREN)`` around it; the commands alternate, ``--repeat`` times at
-each of two simulated lengths (``--lengths``). From the medians at the two lengths::
+each of two simulated lengths (``--lengths``). For each command::
 
     marginal cost [ms per simulated s] = (cpu(L2) - cpu(L1)) / (L2 - L1)
     fixed cost [s]                     = cpu(L1) - marginal * L1
 
-for each command, and the ratios harness / bare of the marginal cost and the difference of the
-fixed cost (targets of issue 15: marginal at most 1.05 times, fixed overhead at most 0.10 s).
+and the ratio harness / bare of the marginal cost and the difference of the fixed cost (targets
+of issue 15: marginal at most 1.05 times, fixed overhead at most 0.10 s), each taken within one
+repetition (its four runs are seconds apart; this machine's speed moves by up to a factor of two
+over tens of seconds) and then the median over the repetitions; the table and the ratio of the
+medians are printed beside it.
 
 The sweep runner is measured as a sweep worker runs it: in this (warm) process, the CPU time
 (``time.process_time``) of one :func:`harness.sweep.runner.run_case` against a bare loop doing the
@@ -34,7 +37,7 @@ CSV. It is why harness.run reads the nodes rather than letting JSBSim write the 
 
 Usage::
 
-    python benchmarks/run_vs_jsbsim.py [--script scripts/eftv_descent.xml] [--lengths 20,180] [--repeat 5]
+    python benchmarks/run_vs_jsbsim.py [--script scripts/eftv_descent.xml] [--lengths 20,180] [--repeat 8]
                                        [--modes run,fly,sweep] [--root .] [--no-components] [--json FILE]
 """
 
@@ -240,7 +243,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--script", default=DEFAULT_SCRIPT, help=f"the <runscript> (default {DEFAULT_SCRIPT})")
     parser.add_argument("--root", default=str(REPO), help="JSBSim root (default: this repository)")
-    parser.add_argument("--repeat", type=int, default=5, help="repetitions of each measurement (default 5)")
+    parser.add_argument("--repeat", type=int, default=8, help="repetitions of each measurement (default 8)")
     parser.add_argument("--lengths", default="20,180", help="the two simulated lengths [s] (default 20,180)")
     parser.add_argument("--rate-hz", type=float, default=40.0, help="logging rate of harness run [Hz]")
     parser.add_argument("--modes", default="run,fly,sweep", help="what to compare: run, fly, sweep (default all)")
@@ -283,12 +286,19 @@ def main(argv=None):
             fits[side] = fit(lengths, med)
             print(f"{m:<6} {side:<8} " + " ".join(f"{v:>11.3f}" for v in med)
                   + f" {1000 * fits[side][0]:>9.3f} {fits[side][1]:>8.3f}")
-        ratio = fits["harness"][0] / fits["bare"][0]
-        extra = fits["harness"][1] - fits["bare"][1]
+        ratio_of_medians = fits["harness"][0] / fits["bare"][0]
+        # each repetition's four runs are adjacent in time (seconds apart), while this machine's speed moves by up
+        # to a factor of two over tens of seconds: the ratio within each repetition, then the median of those
+        each = [fit(lengths, [cpu[(m, length, "harness")][k] for length in lengths]) for k in range(args.repeat)]
+        each_bare = [fit(lengths, [cpu[(m, length, "bare")][k] for length in lengths]) for k in range(args.repeat)]
+        ratio = statistics.median(h[0] / b[0] for h, b in zip(each, each_bare))
+        extra = statistics.median(h[1] - b[1] for h, b in zip(each, each_bare))
         verdict = "met" if ratio <= 1.05 and extra <= 0.10 else "NOT met"
         print(f"{m:<6} harness/bare: marginal cost {ratio:.3f} times (target <= 1.05), fixed overhead "
-              f"{extra:+.3f} s (target <= 0.10 s): {verdict}")
-        figures[m] = {"marginal_ratio": ratio, "fixed_overhead_s": extra,
+              f"{extra:+.3f} s (target <= 0.10 s): {verdict}  [median of the {args.repeat} repetitions' own ratios, "
+              f"{min(h[0] / b[0] for h, b in zip(each, each_bare)):.3f} to "
+              f"{max(h[0] / b[0] for h, b in zip(each, each_bare)):.3f}; ratio of the medians {ratio_of_medians:.3f}]")
+        figures[m] = {"marginal_ratio": ratio, "marginal_ratio_of_medians": ratio_of_medians, "fixed_overhead_s": extra,
                       "bare_ms_per_sim_s": 1000 * fits["bare"][0], "harness_ms_per_sim_s": 1000 * fits["harness"][0],
                       "bare_fixed_s": fits["bare"][1], "harness_fixed_s": fits["harness"][1],
                       "cpu_s": {side: {f"{length:g}": cpu[(m, length, side)] for length in lengths} for side in ("bare", "harness")}}
