@@ -96,6 +96,9 @@ def fisher_information(sensitivities: np.ndarray, weight: np.ndarray) -> np.ndar
     return s.reshape(-1, npar).T @ weighted.reshape(-1, npar)
 
 
+SPECTRUM_BLOCK = 2048  # frequency bins of the double sum formed at once (memory; the sum is the same)
+
+
 def coloured_covariance(
     sensitivities: np.ndarray,
     residuals: np.ndarray,
@@ -155,7 +158,7 @@ def coloured_covariance(
         size = next_fast_len(seg + lag, real=True)
         spectrum = np.fft.rfft(v[a0:a1], size, axis=0)  # (F, ny)
         # c[k, a, b] = sum_m v_a(m + k) v_b(m)
-        c = np.fft.irfft(spectrum[:, :, None] * np.conj(spectrum[:, None, :]), size, axis=0)[: lag + 1]
+        c = np.fft.irfft(spectrum[:, :, None] * np.conj(spectrum[:, None, :]), size, axis=0)[: lag + 1].copy()
         rvv[top : top + lag + 1] += c
         rvv[top - lag : top][::-1] += np.transpose(c[1:], (0, 2, 1))  # Rvv(-k)[a, b] = Rvv(k)[b, a]
     rvv /= n
@@ -171,15 +174,19 @@ def coloured_covariance(
         if lag:
             circular[size - lag :] = rvv[top - lag : top]
         r_f = np.fft.rfft(circular, axis=0)  # (F, ny, ny)
+        del circular
         g_f = np.fft.rfft(g[a0:a1], size, axis=0)  # (F, ny, np)
         weight = np.full(len(g_f), 2.0)  # the one-sided spectrum counts each pair of bins once
         weight[0] = 1.0
         if size % 2 == 0:
             weight[-1] = 1.0
-        # sum_i sum_j g(i)^T Rvv(i - j) g(j) = (1/size) sum_f weight g_f^H R_f g_f
-        product = (r_f @ g_f).reshape(-1, npar)
-        weighted = (g_f * weight[:, None, None]).reshape(-1, npar)
-        middle += np.real(np.conj(weighted).T @ product) / size
+        # sum_i sum_j g(i)^T Rvv(i - j) g(j) = (1/size) sum_f weight g_f^H R_f g_f, a block of bins at a time
+        # (the products of a 30-minute record at once would hold 200 MB)
+        for f0 in range(0, len(g_f), SPECTRUM_BLOCK):
+            gb = g_f[f0 : f0 + SPECTRUM_BLOCK]
+            product = (r_f[f0 : f0 + SPECTRUM_BLOCK] @ gb).reshape(-1, npar)
+            weighted = (gb * weight[f0 : f0 + SPECTRUM_BLOCK, None, None]).reshape(-1, npar)
+            middle += np.real(np.conj(weighted).T @ product) / size
     middle = 0.5 * (middle + middle.T)
     cov = m_inv @ middle @ m_inv
     return 0.5 * (cov + cov.T)
