@@ -46,9 +46,11 @@ def test_output_errors_replay_at_its_estimate_is_the_refined_causes_replay(short
     refined, oe = _output_error(short_records, short_checks, start, workers=1)
     theta = [v for c in refined for v in c.values.values()]
     assert np.array_equal(theta, oe.theta_)
-    # an independent replay, variant written anew, in the fit's segments
+    # an independent replay, variant written anew, in the fit's segments, is the fit's own replay; its
+    # outputs are that replay with the fitted initial states (harness.diagnose.segment_states)
     flown = CausesReplay(short_records, refined, data, states, segment_s=OE_SEGMENT_S)(theta)
-    assert np.array_equal(flown, oe.y_)
+    assert np.array_equal(flown, oe.simulate.simulate(theta))
+    assert np.array_equal(oe.simulate(theta), oe.y_)
 
 
 def _written_with_constants(records, causes, data, states, folder):

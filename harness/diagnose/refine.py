@@ -2,7 +2,10 @@
 
 The variant (the nominal model extended by the causes, :class:`harness.diagnose.variant.CausesReplay`)
 is replayed against the estimation record; the parameters start at the selection's joint
-equation-error estimate; the standard errors are the Cramer-Rao bounds corrected for coloured
+equation-error estimate; the initial state of every segment is fitted with them
+(:mod:`harness.diagnose.segment_states`: the measured states carry the sensors' noise, which in closed
+loop the surfaces answered, and output error biased the causes' parameters to explain the transients it
+starts); the standard errors are the Cramer-Rao bounds corrected for coloured
 residuals. The sensitivities are forward differences, corrected between evaluations by Broyden
 updates (one replay per iteration), and the fit stops when the cost changes by less than
 :data:`TOL_COST` (relative), the FVSysID criterion, and both the last step and the Gauss-Newton step
@@ -24,6 +27,8 @@ from scipy import stats
 
 from harness.diagnose.mismatch import channel_table
 from harness.diagnose.significance import effective_samples, holm, likelihood_ratio
+from harness.diagnose.replay import segment_samples
+from harness.diagnose.segment_states import SegmentStates
 from harness.diagnose.variant import CausesReplay
 from harness.errors import HarnessError
 from harness.ident.output_error import OutputError
@@ -78,20 +83,28 @@ class Refinement:
         return [c for c, s in (self.after or {}).items() if s["significant"] and c not in self.acted]
 
 
-def _output_error(records, checks, causes, workers, executor=None, sensitivities=None):
+def _output_error(records, checks, causes, workers, executor=None, sensitivities=None, states=None):
     """Output error on ``causes`` from their values; returns (refined causes, the fit).
 
     Forward-difference sensitivities, corrected by Broyden updates between evaluations, and the
-    FVSysID stop (relative cost change below 1e-4 once). ``executor``: a pool already running
-    (else one of ``workers`` processes is started and shut down here); ``sensitivities``: those at
-    the start values when already at hand (a refit from a previous optimum).
+    FVSysID stop (relative cost change below 1e-4 once); every segment's initial state fitted with
+    the parameters (:class:`harness.diagnose.segment_states.SegmentStates`). ``executor``: a pool already
+    running (else one of ``workers`` processes is started and shut down here); ``sensitivities``: those
+    at the start values when already at hand, and ``states`` the initial-state fit of a previous fit (a
+    refit from its optimum).
     """
-    sim = CausesReplay(records, causes, records.estimation, checks.states_estimation, segment_s=OE_SEGMENT_S)
+    replayed = CausesReplay(records, causes, records.estimation, checks.states_estimation, segment_s=OE_SEGMENT_S)
     theta0 = np.array([v for c in causes for v in c.values.values()], dtype=float)
     own = executor is None and workers and workers > 1 and len(theta0) > 1
     if own:
         executor = ProcessPoolExecutor(workers)
     try:
+        # every segment's initial state fitted with the causes (harness.diagnose.segment_states)
+        if states is None:
+            sim = SegmentStates(replayed, records.estimation[records.channels].to_numpy(dtype=float), theta0,
+                                segment_samples(OE_SEGMENT_S, records.rate_hz), executor)
+        else:
+            sim = states.reused_for(replayed)
         oe = OutputError(sim, theta0, names=list(sim.names), executor=executor, max_iter=MAX_ITER, tol_cost=TOL_COST,
                          tol_theta=np.inf, tol_std=TOL_STD, difference="forward", jacobian="broyden",
                          initial_sensitivities=sensitivities, max_lag=records.samples(MAX_LAG_S))
@@ -164,15 +177,16 @@ def _refine(selection, records, checks, level, workers, log):
 
 def _refine_on(causes, records, checks, level, workers, log, executor):
     failures, dropped = [], []
-    sensitivities = None
+    sensitivities = states = None
     for attempt in range(2):
         try:
-            refined, oe = _output_error(records, checks, causes, workers, executor, sensitivities)
+            refined, oe = _output_error(records, checks, causes, workers, executor, sensitivities, states)
         except (HarnessError, ValueError) as error:  # a replay diverged, a variant not writable
             failures.append(f"output error failed ({error}); the equation-error estimates stand")
             log(failures[-1])
             return Refinement(causes, "equation error (output error failed)", dropped, failures)
-        method = f"output error ({oe.n_iter_} iterations, converged {bool(oe.converged_)})"
+        method = (f"output error ({oe.n_iter_} iterations, converged {bool(oe.converged_)}; each segment's "
+                  f"initial state fitted)")
         rows, p, significant = _tests(refined, level)
         if all(significant) or attempt == 1:  # the floor's segments differ from the fit's: replayed anew in refine
             return Refinement(refined, method, dropped, failures)
@@ -190,4 +204,5 @@ def _refine_on(causes, records, checks, level, workers, log, executor):
         # the refit starts from the first optimum with the kept parameters' sensitivities there (Broyden
         # updates correct them for the dropped ones' absence)
         sensitivities = oe.sensitivities_[:, :, [j for j, ok in enumerate(significant) if ok]]
+        states = oe.simulate
     return Refinement(causes, method, dropped, failures)

@@ -132,6 +132,18 @@ def initial_states(data, rate_hz, g_mps2):
     return frame
 
 
+def segment_samples(segment_s, rate_hz):
+    """Samples per replay segment of ``segment_s`` seconds at ``rate_hz`` (at least 2)."""
+    return max(2, int(round(segment_s * rate_hz)))
+
+
+def segment_bounds(n_samples, per_segment):
+    """``[(first, end), ...]`` of the replay's segments: a new one every ``per_segment`` samples, the last one
+    running to the end of the record."""
+    starts = list(range(0, n_samples - 1, per_segment))
+    return [(a, n_samples if a == starts[-1] else a + per_segment) for a in starts]
+
+
 ENGINE_SETTLE_S = 3.0  # engines (spool, propeller speed) run at least this long at the first initial state
 ENGINE_SETTLE_MAX_S = 30.0  # ... and at most this long, until their thrust has settled
 ENGINE_SETTLE_TOL = 1e-4  # settled: the engines' total thrust changed by less than this fraction over a check span
@@ -229,15 +241,15 @@ def replay(model, data, rate_hz, controls, properties=None, channels=CHANNELS, s
     thrust_node = manager.get_node(THRUST_PROPERTY, False) if "thrust_n" in data.columns else None
     thrust_lbs = data["thrust_n"].to_numpy(float) / units.LBF_TO_N if thrust_node is not None else None
     raw = np.full((len(data), len(getters)), np.nan)
-    per_segment = max(2, int(round(segment_s * rate_hz)))
-    starts = list(range(0, len(data) - 1, per_segment))
+    per_segment = segment_samples(segment_s, rate_hz)
+    bounds = segment_bounds(len(data), per_segment)
+    starts = [a for a, _ in bounds]
     sensors = sensors or {}
 
     if fdm.get_propulsion().get_num_engines() > 0:
         _settle_engines(model, states.iloc[0], {n: positions[n][0] for n in controls}, properties, sensors,
                         None if thrust_lbs is None else float(thrust_lbs[0]))
-    for start in starts:
-        end = len(data) if start == starts[-1] else start + per_segment  # the last segment runs to the end
+    for start, end in bounds:  # the last segment runs to the end
         init = {k: float(v) for k, v in states.iloc[start].items()}
         for column, (bias, scale) in sensors.items():
             if column in init:

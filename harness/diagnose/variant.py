@@ -208,6 +208,13 @@ class CausesReplay:
                         sensors=self.sensors(causes), segment_s=self.segment_s, states=self.states)
         return result.outputs[self.channels].to_numpy(dtype=float)
 
+    def with_states(self, states):
+        """The same replay flown from other initial states (a DataFrame like ``states``)."""
+        other = CausesReplay.__new__(CausesReplay)
+        other.__dict__.update(self.__dict__)
+        other.states = states
+        return other
+
     def nominal(self):
         """The nominal model's replay."""
         return CausesReplay.__call__(self._empty(), [])

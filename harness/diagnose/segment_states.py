@@ -1,0 +1,111 @@
+"""Output error's nuisance parameters: the initial state of every replay segment, fitted and projected out.
+
+Each output-error segment starts from the measured (reconstructed, smoothed) state, which carries the
+sensors' noise. In closed loop that noise is correlated with the surfaces' later motion (the control law
+answered the same noisy measurements), so the transient it starts in each segment is partly explained by
+the parameters of the cause: output error then biases them. Measured on the family draws at the default
+seed (2 s segments): EFTV aileron effectiveness 0.876 +- 0.008 for 0.908 drawn (-4.0 standard errors),
+0.906 +- 0.003 with the initial states fitted; ARES Cm-alpha -0.0557 +- 0.0012 for -0.0513 (-3.7),
+-0.0514 +- 0.0004 fitted. The flight-test practice is to estimate each manoeuvre's initial conditions with
+the parameters (Jategaonkar 2015, ch. 4; Klein & Morelli 2006, ch. 6).
+
+Method: variable projection (Golub & Pereyra, SIAM J. Numer. Anal. 10(2), 1973) on a linearisation. The
+outputs of segment j with its initial state moved by ``e_j`` are ``y_j(theta) + Phi_j e_j``, ``Phi_j`` the
+sensitivity of that segment's outputs to its initial state: forward differences at the start values, one
+replay per state component of :data:`STATE_STEPS` (all segments at once: each starts from its own state).
+For any ``theta`` the best ``e_j`` (least squares on the measured outputs, each channel weighted by the
+inverse variance of its residual at the start values) is added, so that output error fits ``theta`` to what
+the initial states cannot explain; its sensitivities, taken through this function, are projected the same
+way, and its Cramer-Rao bounds include what estimating the initial states costs.
+"""
+
+import numpy as np
+
+from harness.diagnose.replay import segment_bounds
+
+__all__ = ["SegmentStates", "STATE_STEPS"]
+
+# the state components freed in every segment, and their forward-difference steps (record units): far
+# above round-off, inside the linear range (the sensors' noise is 1e-3 rad, rad/s and 0.1 m/s and below)
+STATE_STEPS = {"alpha_rad": 1e-4, "beta_rad": 1e-4, "p_radps": 1e-4, "q_radps": 1e-4, "r_radps": 1e-4,
+               "phi_rad": 1e-4, "theta_rad": 1e-4, "vt_mps": 0.05}
+RCOND = 1e-8  # a state no output of a segment answers to is left as measured (pseudo-inverse cut)
+
+
+class SegmentStates:
+    """``simulate(theta) -> outputs`` with every segment's initial state fitted to the measured outputs.
+
+    Parameters
+    ----------
+    simulate : callable
+        ``simulate(theta) -> ndarray (N, ny)`` flying the segments from ``simulate.states`` (a DataFrame
+        of initial states, one row per sample); ``simulate.with_states(frame)`` returns the same
+        simulation from other initial states (:class:`harness.diagnose.variant.CausesReplay`).
+    measured : ndarray (N, ny)
+        The record's outputs [record units].
+    theta0 : array_like
+        Start values, where the state sensitivities are taken.
+    per_segment : int
+        Samples per segment (as the simulation flies them).
+    executor : concurrent.futures.Executor, optional
+        Flies the perturbed replays in parallel.
+
+    Attributes
+    ----------
+    names : list of str
+        Those of ``simulate``.
+    freed : list of str
+        The state components fitted in every segment.
+    blocks : list of (int, int)
+        The segments' sample ranges.
+    """
+
+    def __init__(self, simulate, measured, theta0, per_segment, executor=None):
+        self.simulate = simulate
+        self.names = list(getattr(simulate, "names", []))
+        self.measured = np.asarray(measured, dtype=float)
+        theta0 = np.asarray(theta0, dtype=float)
+        states = simulate.states
+        self.freed = [s for s in STATE_STEPS if s in states.columns]
+        moved = []
+        for s in self.freed:
+            frame = states.copy()
+            frame[s] = frame[s] + STATE_STEPS[s]
+            moved.append(simulate.with_states(frame))
+        if executor is not None:
+            futures = [executor.submit(fly, theta0) for fly in [simulate] + moved]
+            flown = [f.result() for f in futures]
+        else:
+            flown = [fly(theta0) for fly in [simulate] + moved]
+        start = np.asarray(flown[0], dtype=float)
+        self.phi = np.stack([(np.asarray(y, dtype=float) - start) / STATE_STEPS[s]
+                             for s, y in zip(self.freed, flown[1:])], axis=2)  # (N, ny, n_freed)
+        self.scale = 1.0 / np.sqrt(np.maximum(np.var(self.measured - start, axis=0), 1e-300))  # per channel
+        self.blocks = segment_bounds(len(self.measured), per_segment)
+        self._firsts = np.array([a for a, _ in self.blocks])
+        # the normal equations of every segment at once: A = the weighted Phi, (A^T A)^+ per segment (small
+        # matrices only: a 30-minute record's per-segment pseudo-inverses would be 50 MB, sent to every worker)
+        weighted = self.phi * self.scale[None, :, None] ** 2
+        normal = np.add.reduceat(np.einsum("iak,ial->ikl", self.phi, weighted), self._firsts, axis=0)
+        self._inverse = np.linalg.pinv(normal, rcond=RCOND, hermitian=True)  # (n_segments, n_freed, n_freed)
+
+    def reused_for(self, simulate):
+        """The same state sensitivities and weights with another simulation of the same record (a refit
+        after dropping parameters: the sensitivities at the first optimum stand for the refit's)."""
+        other = SegmentStates.__new__(SegmentStates)
+        other.__dict__.update(self.__dict__)
+        other.simulate = simulate
+        other.names = list(getattr(simulate, "names", []))
+        return other
+
+    def initial_state_corrections(self, outputs):
+        """``(n_segments, n_freed)``: the fitted change of each segment's initial state for ``outputs``."""
+        residual = (self.measured - outputs) * self.scale[None, :] ** 2
+        right = np.add.reduceat(np.einsum("iak,ia->ik", self.phi, residual), self._firsts, axis=0)
+        return np.einsum("jkl,jl->jk", self._inverse, right)
+
+    def __call__(self, theta):
+        outputs = np.asarray(self.simulate(theta), dtype=float)
+        corrections = self.initial_state_corrections(outputs)
+        lengths = [b - a for a, b in self.blocks]
+        return outputs + np.einsum("iak,ik->ia", self.phi, np.repeat(corrections, lengths, axis=0))
