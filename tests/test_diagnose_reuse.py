@@ -44,10 +44,11 @@ def test_output_errors_replay_at_its_estimate_is_the_refined_causes_replay(short
     start = [Cause("sensor_bias", {"alpha_rad_bias": 0.01}, channel="alpha_rad"),
              Cause("control_effectiveness", {"elevator_effectiveness_minus_1": 0.0}, control="elevator")]
     refined, oe = _output_error(short_records, short_checks, start, workers=1)
-    theta = [v for c in refined for v in c.values.values()]
-    assert np.array_equal(theta, oe.theta_)
-    # an independent replay, variant written anew, in the fit's segments, is the fit's own replay; its
-    # outputs are that replay with the fitted initial states (harness.diagnose.segment_states)
+    theta = oe.theta_
+    # the refined values: output error's optimum with the input-noise bias taken out (harness.diagnose.input_noise)
+    assert np.array_equal([v for c in refined for v in c.values.values()], theta + oe.input_noise_.delta)
+    # an independent replay, variant written anew, in the fit's segments, is the fit's own replay at its
+    # optimum; its outputs are that replay with the fitted initial states (harness.diagnose.segment_states)
     flown = CausesReplay(short_records, refined, data, states, segment_s=OE_SEGMENT_S)(theta)
     assert np.array_equal(flown, oe.simulate.simulate(theta))
     assert np.array_equal(oe.simulate(theta), oe.y_)

@@ -77,3 +77,55 @@ def test_output_error_finds_the_parameters_from_wrong_initial_states():
     np.testing.assert_allclose(fitted.theta_, theta, rtol=5e-4)
     plain = OutputError(wrong, start, names=["a", "b"], max_iter=30).fit(z)
     assert np.max(np.abs(plain.theta_ / theta - 1)) > 0.01  # the wrong states bias the plain fit
+
+
+class Gain:
+    """A static gain ``y = b u`` driven by a record's measured ``aileron_rad``."""
+
+    names = ["b"]
+
+    def __init__(self, data):
+        self.data = data
+
+    def with_data(self, data):
+        return Gain(data)
+
+    def __call__(self, theta):
+        return theta[0] * self.data[["aileron_rad"]].to_numpy(float)
+
+
+class Unprojected:
+    """The wrapper interface of SegmentStates with nothing projected."""
+
+    def __init__(self, simulate):
+        self.simulate = simulate
+
+    def reused_for(self, simulate):
+        return Unprojected(simulate)
+
+    def __call__(self, theta):
+        return self.simulate(theta)
+
+
+def test_input_noise_correction_takes_out_the_attenuation_of_a_noisy_input():
+    """Output error on a static gain driven by a measured input with noise of variance s_n^2 (s_u^2 the
+    input's own): the estimate is attenuated to b s_u^2 / (s_u^2 + s_n^2) (least squares in closed form);
+    the correction takes out the first-order part, leaving b (1 - (s_n^2 / (s_u^2 + s_n^2))^2)."""
+    from types import SimpleNamespace
+
+    from harness.diagnose.input_noise import input_noise_correction
+
+    rng = np.random.default_rng(11)
+    n, b, s_u, s_n, s_e = 200_000, 2.0, 1.0, 0.3, 0.05
+    u = s_u * rng.normal(size=n)
+    measured = pd.DataFrame({"aileron_rad": u + s_n * rng.normal(size=n)})
+    z = (b * u + s_e * rng.normal(size=n))[:, None]
+    sim = Unprojected(Gain(measured))
+    fit = OutputError(sim, [1.0], names=["b"], max_iter=20).fit(z)
+    shrink = s_n**2 / (s_u**2 + s_n**2)
+    assert abs(fit.theta_[0] - b * (1 - shrink)) < 0.01  # the attenuated estimate, as least squares gives it
+    records = SimpleNamespace(vehicle=SimpleNamespace(controls=["aileron"], control=lambda name: SimpleNamespace(
+        name=name, command="fcs/aileron-cmd-norm")), documented={"aileron_rad": (s_n, 0.0)}, estimation=measured)
+    correction = input_noise_correction(sim, fit.theta_, fit.std_, fit.fisher_, np.linalg.inv(fit.R_), records)
+    assert correction.levels == {"aileron_rad": s_n}
+    assert abs(fit.theta_[0] + correction.delta[0] - b * (1 - shrink**2)) < 0.02

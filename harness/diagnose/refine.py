@@ -27,6 +27,7 @@ from scipy import stats
 
 from harness.diagnose.mismatch import channel_table
 from harness.diagnose.significance import effective_samples, holm, likelihood_ratio
+from harness.diagnose.input_noise import input_noise_correction
 from harness.diagnose.replay import segment_samples
 from harness.diagnose.segment_states import SegmentStates
 from harness.diagnose.variant import CausesReplay
@@ -109,15 +110,20 @@ def _output_error(records, checks, causes, workers, executor=None, sensitivities
                          tol_theta=np.inf, tol_std=TOL_STD, difference="forward", jacobian="broyden",
                          initial_sensitivities=sensitivities, max_lag=records.samples(MAX_LAG_S))
         oe.fit(records.estimation[records.channels].to_numpy(dtype=float))
+        std = np.maximum(oe.std_coloured_, oe.std_)
+        # the bias from the surfaces' measurement noise (harness.diagnose.input_noise), taken out
+        correction = input_noise_correction(sim, oe.theta_, std, oe.fisher_, np.linalg.inv(oe.R_), records,
+                                            executor=executor)
     finally:
         if own:
             executor.shutdown()
-    std = np.maximum(oe.std_coloured_, oe.std_)
+    theta = oe.theta_ + (correction.delta if correction is not None else 0.0)
+    oe.input_noise_ = correction
     refined = []
     k = 0
     for c in causes:
         names = list(c.values)
-        refined.append(c.with_estimates(dict(zip(names, map(float, oe.theta_[k:k + len(names)]))),
+        refined.append(c.with_estimates(dict(zip(names, map(float, theta[k:k + len(names)]))),
                                         dict(zip(names, map(float, std[k:k + len(names)])))))
         k += len(names)
     return refined, oe

@@ -215,6 +215,13 @@ class CausesReplay:
         other.states = states
         return other
 
+    def with_data(self, data):
+        """The same replay driven by another copy of the record (its inputs changed, e.g. noise added)."""
+        other = CausesReplay.__new__(CausesReplay)
+        other.__dict__.update(self.__dict__)
+        other.data = data
+        return other
+
     def nominal(self):
         """The nominal model's replay."""
         return CausesReplay.__call__(self._empty(), [])
