@@ -26,13 +26,10 @@ KINDS = sorted(ARES_FAMILY) + ["cl_beta+yaw_damping"]  # every kind, and one two
 FRAME_S = 0.01  # the ARES scripts fly at 100 Hz
 # Known misses at the default seed, measured on the merged code (see test_diagnose_family.KNOWN_MISSES)
 KNOWN_MISSES = {
-    # measured on main with the union mismatch test (the default), output error on 2 s segments, the
-    # split-record test on a 0.25 s running RMS
-    "cm_alpha": "Cm:alpha -0.0557 +- 0.0012 against -0.0513 drawn (3.7 standard errors; equation error -0.0571 +- "
-                "0.0038): output error on 2 s segments, 2.5 standard errors on 5 s; segments restarted from noisy "
-                "reconstructed states bias the static stability, as 5 s segments bias the EFTV's roll damping",
-    "cl_beta+yaw_damping": "Cn:rhat -0.993 named, Cl:beta (+0.0084 drawn) not: its replay likelihood ratio after "
-                           "Cn:rhat is not significant",
+    # measured on main with output error fitting every segment's initial state (the ARES Cm-alpha miss,
+    # -0.0557 +- 0.0012 for -0.0513 drawn, is gone: -0.0514 +- 0.0004)
+    "cl_beta+yaw_damping": "Cn:rhat -0.930 +- 0.12 named (-0.819 drawn), Cl:beta (+0.0084 drawn) not: its replay "
+                           "likelihood ratio after Cn:rhat is not significant",
 }
 
 
@@ -72,8 +69,8 @@ def test_nominal_ares_record_has_no_cause(repo_root, tmp_path):
 FOREIGN_KINDS = sorted(set(ARES_FOREIGN) - {"abs_beta_alpha"})
 
 
-@pytest.mark.xfail(run=False, reason="a confident wrong cause: the drawn backlash is named Cm:qhat -5.74 +- 0.42 with an "
-                                     "elevator delay of 1.3 ms; the split-record test does not tell it from damping (a motion "
+@pytest.mark.xfail(run=False, reason="a confident wrong cause: the drawn backlash is named Cm:qhat -5.43 +- 0.24 with an "
+                                     "elevator delay of 1.0 ms; the split-record test does not tell it from damping (a motion "
                                      "test refused it, but also true EFTV pitch-damping changes: see "
                                      "selection.split_consistency; issue 11 stays open on it)")
 def test_foreign_effect_on_ares_gets_no_confident_wrong_cause(repo_root, tmp_path):

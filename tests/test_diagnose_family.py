@@ -32,13 +32,8 @@ GAIN_MIN_PCT = 70.0
 # Kinds the pipeline misses today at the default seed, measured on the merged code (issue 11 stays open on
 # them). They are not run in `make test` (each costs a diagnosis); benchmarks/diagnose_family.py draws them all.
 KNOWN_MISSES = {
-    # measured on main with the union mismatch test (the default), output error on 2 s segments, the
-    # surfaces' measurement noise compensated in equation error. Cl_beta and Cn_beta are out of the EFTV
-    # family (harness.testing.truth.EFTV_UNRESOLVED).
-    "aileron_effectiveness": "the mechanism is named, factor 0.876 +- 0.0081 against 0.908 drawn (4.0 standard "
-                             "errors; equation error 0.905 +- 0.0018): output error's replay is driven by the noisy "
-                             "measured positions and starts from noisy states, and a smaller effectiveness answers "
-                             "less to that noise (errors in the variables of output error)",
+    # none at the default seed since output error fits every segment's initial state and takes out the
+    # surfaces' noise bias (the aileron effectiveness was named 0.876 +- 0.008 for 0.908 drawn before them)
 }
 
 

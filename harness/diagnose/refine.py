@@ -43,7 +43,9 @@ MAX_LAG_S = 5.0  # residual autocorrelation kept to 5 s in the coloured bounds
 # a larger damping (errors in variables). Measured on an EFTV roll-damping record (Cl:phat -0.0316 drawn,
 # equation error -0.0307 +- 0.0031): the det R minimum lay near -0.11 with 5 s segments, between -0.03 and
 # -0.06 with 2 s. For t short against the mode's time constant the noise response grows with t whatever
-# the damping, while the damping's own effect on the response stays.
+# the damping, while the damping's own effect on the response stays. (Measured before output error fitted
+# every segment's initial state and took out the input-noise bias; whether longer segments serve now is
+# not measured.)
 OE_SEGMENT_S = 2.0
 MAX_ITER = 8
 TOL_COST = 1e-4  # FVSysID's stop: relative change of the cost (det R) between iterations ...
