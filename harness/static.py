@@ -109,22 +109,19 @@ class StaticModel:
         if self._ic is None:  # the property nodes set_state writes, looked up once (the same writes, faster)
             manager = fdm.get_property_manager()
             self._ic = [manager.get_node(f"ic/{n}", False).set_double_value for n in self.IC_PROPERTIES]
-            self._commands = {n: manager.get_node(self.vehicle.control(n).command, False).set_double_value
-                              for n in self.vehicle.controls}
+            self._command_specs = {n: (manager.get_node(self.vehicle.control(n).command, False).set_double_value,
+                                       self.vehicle.control(n)) for n in self.vehicle.controls}
             self._qbar = manager.get_node("aero/qbar-psf", False).get_double_value
         values = (latitude_deg, longitude_deg, altitude_m * units.M_TO_FT, phi_rad, theta_rad, psi_rad, u, v, w,
                   p_radps, q_radps, r_radps)  # in the order of IC_PROPERTIES
         for set_value, value in zip(self._ic, values):
             set_value(value)
-        settings = {name: 0.0 for name in self.vehicle.controls}  # unnamed controls are centred
-        settings.update(controls or {})
-        for name, value in settings.items():
-            command = self._commands.get(name)
-            if command is None:
-                control = self.vehicle.control(name)
-                fdm[control.command] = control.command_value(value)
-            else:
-                command(self.vehicle.control(name).command_value(value))
+        controls = controls or {}
+        for name, (command, spec) in self._command_specs.items():  # unnamed controls are centred
+            command(spec.command_value(controls.get(name, 0.0)))
+        for name in controls.keys() - self._command_specs.keys():
+            control = self.vehicle.control(name)
+            fdm[control.command] = control.command_value(controls[name])
         set_properties(fdm, properties, self.where)
         run_ic(fdm, self.where)
         if fresh:

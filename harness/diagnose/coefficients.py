@@ -154,13 +154,14 @@ class ModelEvaluator:
         return 3
 
     def _pass(self, alpha_shift=0.0, beta_shift=0.0, control_override=None):
-        s = {c: self.states[c].to_numpy(dtype=float) for c in STATE_COLUMNS}
+        # plain floats for the per-sample loop (numpy scalars index and enter math slower; the same values)
+        s = {c: self.states[c].to_numpy(dtype=float).tolist() for c in STATE_COLUMNS}
         surfaces = [c for c in self.controls.columns if c != "thrust_n"]
         names = [n.rsplit("_", 1)[0] for n in surfaces]
-        positions = self.controls[surfaces].to_numpy(dtype=float)
+        positions = self.controls[surfaces].to_numpy(dtype=float).tolist()
         thrust = None
         if "thrust_n" in self.controls.columns and self.model.fdm.get_property_manager().hasNode(THRUST_PROPERTY):
-            thrust = self.controls["thrust_n"].to_numpy(dtype=float) / units.LBF_TO_N
+            thrust = (self.controls["thrust_n"].to_numpy(dtype=float) / units.LBF_TO_N).tolist()
         rows = np.empty((len(self.states), len(COEFFICIENTS) + 4))
         read_node = self.model.reader
         set_state, coefficients = self.model.set_state, self.model.coefficients
