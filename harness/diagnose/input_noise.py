@@ -60,7 +60,7 @@ def input_noise_levels(records):
     return out
 
 
-def input_noise_correction(simulate, theta, std, fisher, weight, records, seed=0, executor=None):
+def input_noise_correction(simulate, theta, std, fisher, weight, records, seed=0, executor=None, at_theta=None):
     """The first-order output-error bias from the surfaces' measurement noise (module docstring).
 
     Parameters
@@ -77,6 +77,8 @@ def input_noise_correction(simulate, theta, std, fisher, weight, records, seed=0
     seed : int
         Seed of the noise draw.
     executor : concurrent.futures.Executor, optional
+    at_theta : ndarray (N, ny), optional
+        ``simulate(theta)`` when already flown (output error's outputs at its optimum).
 
     Returns
     -------
@@ -95,10 +97,13 @@ def input_noise_correction(simulate, theta, std, fisher, weight, records, seed=0
     steps = STEP_OF_BOUND * np.maximum(np.asarray(std, dtype=float), 1e-12)
     points = [theta] + [theta + h * np.eye(len(theta))[k] for k, h in enumerate(steps)]
     jobs = [(sim, p) for p in points for sim in (clean_sim, noisy_sim)]
+    known = {0: at_theta} if at_theta is not None else {}  # the clean replay at theta, when given
+    todo = [k for k in range(len(jobs)) if k not in known]
     if executor is not None:
-        flown = [f.result() for f in [executor.submit(sim, p) for sim, p in jobs]]
+        done = [f.result() for f in [executor.submit(*jobs[k]) for k in todo]]
     else:
-        flown = [sim(p) for sim, p in jobs]
+        done = [jobs[k][0](jobs[k][1]) for k in todo]
+    flown = {**known, **dict(zip(todo, done))}
 
     def power(k):
         d = np.asarray(flown[2 * k + 1], dtype=float) - np.asarray(flown[2 * k], dtype=float)
@@ -107,4 +112,4 @@ def input_noise_correction(simulate, theta, std, fisher, weight, records, seed=0
     p0 = power(0)
     gradient = np.array([(power(k + 1) - p0) / h for k, h in enumerate(steps)])
     delta = np.linalg.pinv(fisher) @ gradient / 2.0
-    return InputNoiseCorrection(delta, levels, len(jobs))
+    return InputNoiseCorrection(delta, levels, len(todo))

@@ -115,7 +115,7 @@ def _output_error(records, checks, causes, workers, executor=None, sensitivities
         std = np.maximum(oe.std_coloured_, oe.std_)
         # the bias from the surfaces' measurement noise (harness.diagnose.input_noise), taken out
         correction = input_noise_correction(sim, oe.theta_, std, oe.fisher_, np.linalg.inv(oe.R_), records,
-                                            executor=executor)
+                                            executor=executor, at_theta=oe.y_)
     finally:
         if own:
             executor.shutdown()

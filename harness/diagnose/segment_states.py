@@ -78,6 +78,7 @@ class SegmentStates:
         else:
             flown = [fly(theta0) for fly in [simulate] + moved]
         start = np.asarray(flown[0], dtype=float)
+        self._first = (theta0.copy(), start)  # output error's first call is at theta0: flown once (deterministic)
         self.phi = np.stack([(np.asarray(y, dtype=float) - start) / STATE_STEPS[s]
                              for s, y in zip(self.freed, flown[1:])], axis=2)  # (N, ny, n_freed)
         self.scale = 1.0 / np.sqrt(np.maximum(np.var(self.measured - start, axis=0), 1e-300))  # per channel
@@ -96,6 +97,7 @@ class SegmentStates:
         other.__dict__.update(self.__dict__)
         other.simulate = simulate
         other.names = list(getattr(simulate, "names", []))
+        other._first = None
         return other
 
     def initial_state_corrections(self, outputs):
@@ -105,7 +107,11 @@ class SegmentStates:
         return np.einsum("jkl,jl->jk", self._inverse, right)
 
     def __call__(self, theta):
-        outputs = np.asarray(self.simulate(theta), dtype=float)
+        first = getattr(self, "_first", None)
+        if first is not None and np.array_equal(np.asarray(theta, dtype=float), first[0]):
+            outputs = first[1].copy()
+        else:
+            outputs = np.asarray(self.simulate(theta), dtype=float)
         corrections = self.initial_state_corrections(outputs)
         lengths = [b - a for a, b in self.blocks]
         return outputs + np.einsum("iak,ik->ia", self.phi, np.repeat(corrections, lengths, axis=0))
