@@ -4,10 +4,13 @@ The record holds what the instrumentation measured (the vehicle manifest's
 ``[record]`` columns, sampled at its rate), not the true states, so it can be
 treated exactly like measured flight data. Its sidecar names the simulator, the
 script, the root and a digest of the model files, so that truth data made from a
-modified copy of the repository can be told apart from the nominal model.
+modified copy of the repository can be told apart from the nominal model. The script and the root
+are written relative to the record's folder (a record flown inside a repository and committed with
+it names no path of the machine that flew it), absolute only where no relative path exists.
 """
 
 import hashlib
+import os
 from pathlib import Path
 
 import jsbsim
@@ -85,8 +88,21 @@ def fly_result(script, root=None, seed=None, properties=None, end_time_s=None):
     return record, meta
 
 
+def portable_source(source, out):
+    """The sidecar's ``source`` with its script and root relative to the folder of the record ``out``."""
+    base = Path(out).resolve().parent
+    portable = dict(source)
+    for key in ("script", "root"):
+        try:
+            portable[key] = os.path.relpath(Path(source[key]).resolve(), base)
+        except ValueError:  # another drive (Windows): no relative path
+            portable[key] = str(source[key])
+    return portable
+
+
 def fly_to_file(script, out, root=None, seed=None, properties=None, end_time_s=None):
     """:func:`fly` and write the record and its sidecar; returns (path, data, meta)."""
     record, meta = fly_result(script, root, seed, properties, end_time_s)
-    path = write_record(record, out, meta["vehicle"], meta["rate_hz"], seed=seed, source=meta["source"])
+    path = write_record(record, out, meta["vehicle"], meta["rate_hz"], seed=seed,
+                        source=portable_source(meta["source"], out))
     return path, record.data, meta

@@ -3,6 +3,8 @@
 import subprocess
 import sys
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -70,6 +72,11 @@ def test_the_fly_command_does_not_import_pandas(repo_root, tmp_path):
     data, meta = read_record(out)
     assert meta["rate_hz"] == pytest.approx(RATE_HZ) and meta["seed"] == 3
     assert data["time_s"].iloc[-1] == pytest.approx(5.0) and len(data) == 200  # t = 0 is dropped: 0.025 .. 5.0 s
+    # the sidecar names the script and the root relative to the record's folder, and they resolve
+    source = meta["source"]
+    assert not Path(source["root"]).is_absolute() and not Path(source["script"]).is_absolute()
+    assert (out.parent / source["root"]).resolve() == repo_root.resolve()
+    assert (out.parent / source["script"]).resolve() == (repo_root / "scripts/eftv_descent.xml").resolve()
 
 
 def test_a_short_valid_record_is_accepted(repo_root, tmp_path):

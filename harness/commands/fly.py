@@ -17,7 +17,7 @@ def register(subparsers):
 
 def main(args):
     from harness.commands.run import check_run_arguments
-    from harness.fly import fly_result
+    from harness.fly import fly_result, portable_source
     from harness.record import write_record
     from harness.validate import physical_state
 
@@ -29,7 +29,8 @@ def main(args):
 
         raise SimulationError(f"{timing['path']}: the run ended at once ({meta['source']['end_reason']}, {len(record.values)} "
                               "sample(s) after t = 0), expected a flight: check the initial conditions")
-    path = write_record(record, args.out, meta["vehicle"], meta["rate_hz"], seed=args.seed, source=meta["source"])
+    path = write_record(record, args.out, meta["vehicle"], meta["rate_hz"], seed=args.seed,
+                        source=portable_source(meta["source"], args.out))
     print(f"{meta['source']['script']}: {meta['vehicle']} flight record, {len(record.values)} samples at {meta['rate_hz']:.1f} Hz "
           f"({record.values[-1, 0]:.2f} s, seed {args.seed}) -> {path}")
     return 0
