@@ -234,6 +234,12 @@ def main(argv=None):
     parser.add_argument("--child", nargs=3, metavar=("EST", "VAL", "OUT"), help=argparse.SUPPRESS)
     parser.add_argument("--json", help="write the figures here")
     args = parser.parse_args(argv)
+    try:
+        lengths = [float(v) for v in args.lengths.split(",") if v.strip()]
+    except ValueError:
+        parser.error(f"--lengths: expected record lengths in seconds separated by commas, got {args.lengths!r}")
+    if any(not 1.0 <= v < float("inf") for v in lengths):
+        parser.error(f"--lengths: every record length must be at least 1 s, got {args.lengths!r}")
     if args.child:
         return child_main(*args.child, args.workers)
 
@@ -308,7 +314,6 @@ def main(argv=None):
                   f"{args.workers} workers, median of {args.repeat}")
             figures.update({"diagnoses": runs, "ratio_cpu": ratio, "replays_in_process": dict(REPLAYS)})
 
-        lengths = [float(v) for v in args.lengths.split(",") if v.strip()]
         if lengths:
             print(f"\nlength study: the estimation record cut or repeated; one diagnosis each in a fresh process")
             print(f"{'record s':>9} {'samples':>8} {'CPU s':>8} {'ms CPU/sim s':>13} {'wall s':>7} {'RSS MB':>7} "
