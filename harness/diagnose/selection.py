@@ -24,8 +24,11 @@ parameter that changes how a segment starts, such as an air-data scale factor, c
 spread; sensor causes are therefore also checked against the flight-path reconstruction (below).
 Among the candidates confirmed, the lowest BIC on the replay likelihood enters; within 2 BIC units,
 which the record cannot tell apart, a mechanism before a library term (``BIC_EQUIVALENT``). The
-likelihood ratio is evaluated at the equation-error estimate, not at the output-error optimum: it
-is smaller than the optimum's, so the test errs on the side of naming nothing. A candidate whose
+likelihood ratio is evaluated at the best point of the line from the current model to the
+candidate's replay at its equation-error values (:func:`best_along`: equation error's values carry
+the errors-in-variables bias of the measured states, and at them a true cause's replay can fit
+worse than none), not at the output-error optimum: it is at most the optimum's, so the test errs on
+the side of naming nothing. A candidate whose
 replay diverges is dropped with its reason.
 
 *Form* (lack of fit in equation error, :func:`split_consistency`), a condition of entry: the causes
@@ -43,7 +46,7 @@ import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy import stats
+from scipy import optimize, stats
 
 from harness.diagnose.check import kinematic_flow
 from harness.diagnose.hypotheses import MAX_LAG_S, NOISE_SHARE_MAX, joint_fit, noise_correction, propose
@@ -59,6 +62,7 @@ MAX_CAUSES = 4  # forward selection stops after this many causes (each step cost
 # Assoc. 90, 773-795): between candidates the record cannot tell apart, the mechanism is named (a control's
 # effectiveness acts through all of its own tables; a library term in one coefficient is its approximation)
 BIC_EQUIVALENT = 2.0
+MAX_SCALE = 2.0  # the line search of the replay test goes at most twice as far as equation error's values
 
 
 @dataclass
@@ -174,10 +178,10 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
                 dropped.append({"label": h.key, "reason": "its replay gave non-finite outputs"})
                 pool.remove(h)
                 continue
-            rss1 = np.sum((z - y) ** 2, axis=0)
+            scale, rss1 = best_along(current, y - replayed, n_each)
             lr, p = likelihood_ratio(rss0, rss1, n_each, h.k)
             trials.append({"hypothesis": h, "values": values, "causes": causes, "replayed": y, "lr": lr,
-                           "p_value": p, "bic": bic(rss1, n_each, n, k0 + h.k)})
+                           "p_value": p, "bic": bic(rss1, n_each, n, k0 + h.k), "scale": scale})
         if not trials:
             break
         # equation error discovered the candidates (the screen); the replayed outputs must show each too: its
@@ -201,9 +205,9 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
                             "split_consistency": t["split"], "kinematic_agreement": kinematic, "why": why})
         steps.append([{"label": t["hypothesis"].key, "summary": t["causes"][-1].sentence(), "lr": t["lr"],
                        "p_value": t["p_value"], "bic": t["bic"], "passed": ok, "entered": t is best,
-                       "split_p_value": t["split"]["p_value"] if "split" in t else None}
+                       "split_p_value": t["split"]["p_value"] if "split" in t else None, "scale": t["scale"]}
                       for t, ok in zip(trials, passed)])
-        log(f"selection step {len(steps)}: " + ", ".join(f"{t['hypothesis'].key} LR {t['lr']:.1f}" for t in
+        log(f"selection step {len(steps)}: " + ", ".join(f"{t['hypothesis'].key} LR {t['lr']:.1f} (at {t['scale']:.2f} of its values)" for t in
                                                          sorted(trials, key=lambda t: -t["lr"])[:4]))
         if best is None:
             break
@@ -216,6 +220,48 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
         log(f"  refused {r['label']} at step {r['step']}: {r['why']}")
     values = joint_fit(chosen, candidates.evidence) if chosen else []
     return Selection(chosen, _causes(chosen, values), replayed, steps, dropped, level, split, refused)
+
+
+def best_along(residual, change, n_each, largest=MAX_SCALE):
+    """The best point of the line from the current model to the candidate's replay, in the outputs.
+
+    The candidate's replay at its equation-error values changes the outputs by ``change``; the
+    outputs at a fraction ``c`` of the way are taken as ``current + c * change`` (an effect small
+    against the flight is linear in its size), and ``c`` in ``[0, largest]`` maximises the
+    likelihood (per channel an unknown variance on its effective sample size). Equation error's
+    estimates carry the errors-in-variables bias of the measured states (output error then
+    removes it): evaluated at those values, the replay of a true cause can fit worse than the model
+    without it (measured: an ARES Cl:beta of +0.0084 drawn, +0.0113 +- 0.0011 by equation error,
+    LR -25 at its values).
+
+    Parameters
+    ----------
+    residual : ndarray (N, ny)
+        Measured minus the current model's replay.
+    change : ndarray (N, ny)
+        The candidate's replay minus the current model's.
+    n_each : ndarray (ny,)
+        Effective sample sizes of the current residual.
+    largest : float
+
+    Returns
+    -------
+    (float, ndarray)
+        ``c`` and the residual sums of squares per channel there.
+    """
+    rr = np.sum(residual**2, axis=0)
+    rd = np.sum(residual * change, axis=0)
+    dd = np.sum(change**2, axis=0)
+
+    def rss(c):
+        return np.maximum(rr - 2.0 * c * rd + c * c * dd, 1e-300)
+
+    found = optimize.minimize_scalar(lambda c: float(np.sum(n_each * np.log(rss(c)))), bounds=(0.0, largest),
+                                     method="bounded", options={"xatol": 1e-4})
+    # the ends and the values themselves checked too: a bounded search stops short of its bound by its
+    # tolerance, and the test is never worse than at the equation-error values
+    scale = min((float(found.x), 0.0, 1.0), key=lambda c: float(np.sum(n_each * np.log(rss(c)))))
+    return scale, rss(scale)
 
 
 def _entry_order(trials):
