@@ -31,11 +31,20 @@ worse than none), not at the output-error optimum: it is at most the optimum's, 
 the side of naming nothing. A candidate whose
 replay diverges is dropped with its reason.
 
-*Form* (lack of fit in equation error, :func:`split_consistency`), a condition of entry: the causes
-with the candidate are fitted apart where each sensitivity is small and where it is large; causes of
-the right form have one value in both (up to their coloured-residual bounds), while a cause that only
-approximates an effect outside the library takes values that depend on the amplitude. Wald test at
-the level. A sensor cause of an
+*Form* (lack of fit), a condition of entry, tested twice: in equation error (:func:`split_consistency`),
+the causes with the candidate are fitted apart where each sensitivity is small and where it is large;
+in the replayed outputs (:func:`output_split`), the fraction of the candidate's change of the outputs
+that the record shows is fitted apart where that change is small and where it is large. Causes of the
+right form have one value in both parts (up to their coloured-residual bounds), while a cause that
+only approximates an effect outside the library takes values that depend on the amplitude. Wald
+tests at the level; the candidate is refused when both reject (an intersection-union test: its level
+is at most the level of the cleaner of the two). Each domain has a bias of its own where the
+excitation is small: equation error's control regressors are the measured positions, which in closed
+loop carry the law's answer to the sensors' noise (measured: five true ARES aileron and rudder
+effectiveness changes in 24 draws refused at p = 1e-5 to 0.0025, the small-sensitivity half near no
+change; the outputs pass them, p = 0.05 to 0.3, the ARES surfaces being measured exactly), and the
+replay is driven by measured positions whose noise it carries (an EFTV aileron effectiveness, whose
+pick-offs are noisy, at p = 0.0026 in the outputs, 0.22 in equation error). A sensor cause of an
 air-data angle must also agree with the flight-path reconstruction, which is independent of the
 aerodynamic model (:func:`kinematic_agreement`). A candidate failing either is refused (and listed),
 and the next confirmed candidate is tried. A mismatch whose candidates are all refused is
@@ -191,21 +200,31 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
         best = None
         for t in _entry_order([t for t, ok in zip(trials, passed) if ok]):
             t["split"] = split_consistency(chosen + [t["hypothesis"]], candidates.evidence, level)
+            t["output_split"] = output_split(current, t["replayed"] - replayed, records.rate_hz, level)
+            # refused for its form only when both domains show it (an intersection-union test, level alpha):
+            # each has a bias of its own, and on a record one of them is clean (see the module docstring)
+            wrong_form = t["split"]["significant"] and t["output_split"]["significant"]
+            log(f"  form of {t['hypothesis'].key}: equation error p = {t['split']['p_value']:.2g}, "
+                f"outputs p = {t['output_split']['p_value']:.2g}")
             kinematic = kinematic_agreement(t["causes"][-1], data, records.rate_hz, level)
-            if not t["split"]["significant"] and not (kinematic and kinematic["significant"]):
+            if not wrong_form and not (kinematic and kinematic["significant"]):
                 best = t
                 break
-            why = (f"its values differ between parts of the record (split by the size of the sensitivity, "
-                   f"p = {t['split']['p_value']:.2g})"
-                   if t["split"]["significant"] else
+            why = (f"its values differ between parts of the record, in equation error (split by the size of the "
+                   f"sensitivity, p = {t['split']['p_value']:.2g}) and in the replayed outputs (split by the size "
+                   f"of its change, p = {t['output_split']['p_value']:.2g})"
+                   if wrong_form else
                    f"the flight-path reconstruction does not confirm it (sensor error {kinematic['kinematic'][0]:.3g} "
                    f"+- {kinematic['kinematic'][1]:.2g}, p = {kinematic['p_value']:.2g})")
             refused.append({"label": t["hypothesis"].key, "summary": t["causes"][-1].sentence(), "step": len(steps) + 1,
                             "lr": t["lr"],
-                            "split_consistency": t["split"], "kinematic_agreement": kinematic, "why": why})
+                            "split_consistency": t["split"], "output_split": t["output_split"],
+                            "kinematic_agreement": kinematic, "why": why})
         steps.append([{"label": t["hypothesis"].key, "summary": t["causes"][-1].sentence(), "lr": t["lr"],
                        "p_value": t["p_value"], "bic": t["bic"], "passed": ok, "entered": t is best,
-                       "split_p_value": t["split"]["p_value"] if "split" in t else None, "scale": t["scale"]}
+                       "split_p_value": t["split"]["p_value"] if "split" in t else None,
+                       "output_split_p_value": t["output_split"]["p_value"] if "output_split" in t else None,
+                       "scale": t["scale"]}
                       for t, ok in zip(trials, passed)])
         log(f"selection step {len(steps)}: " + ", ".join(f"{t['hypothesis'].key} LR {t['lr']:.1f} (at {t['scale']:.2f} of its values)" for t in
                                                          sorted(trials, key=lambda t: -t["lr"])[:4]))
@@ -384,6 +403,37 @@ def _local_rms(values, window):
     from scipy.ndimage import uniform_filter1d
 
     return np.sqrt(uniform_filter1d(values**2, size=window, axis=0, mode="nearest"))
+
+
+def output_split(residual, change, rate_hz, level):
+    """Whether a candidate's change of the replayed outputs has one size over the whole record (its form,
+    tested on the outputs).
+
+    The candidate's replay changes the outputs by ``change`` against the current model; where that change
+    is small and where it is large (by its running RMS over :data:`SPLIT_WINDOW_S`, every channel in
+    units of its current residual's RMS, split at the median), the fraction of it the measurements show is
+    fitted apart, and the two fractions are compared by a Wald test on their coloured-residual covariance
+    at ``level``. A cause of the right form moves the outputs in proportion to its size everywhere; one
+    that approximates an effect of another form (a threshold, a hysteresis) does not. The replay is
+    driven by the measured surface positions, so, unlike the equation-error split, a control's
+    regressors carry no feedback of the sensors' noise.
+
+    Returns
+    -------
+    dict
+        ``values`` ``[[value, std], [value, std]]`` (small, large), ``statistic``, ``p_value``,
+        ``significant``, ``test``.
+    """
+    rms = np.sqrt(np.maximum(np.mean(residual**2, axis=0), 1e-300))
+    r, d = residual / rms, change / rms
+    magnitude = _local_rms(np.sqrt(np.sum(d**2, axis=1))[:, None], max(1, int(round(SPLIT_WINDOW_S * rate_hz))))
+    large = (magnitude > np.median(magnitude)).astype(int)
+    values, stds, statistic, p = _two_group_test(d[:, :, None], r, large, max(1, int(round(MAX_LAG_S * rate_hz))))
+    return {"values": [[float(values[g, 0]), float(stds[g, 0])] for g in (0, 1)], "statistic": statistic,
+            "p_value": p, "significant": bool(p < level.alpha),
+            "test": f"the fraction of the candidate's change of the replayed outputs that the record shows, fitted "
+                    f"apart where that change is below and above its median; the two against their "
+                    f"coloured-residual covariance (Wald, chi-squared with 1 dof) at {level.text()}"}
 
 
 def split_consistency(chosen, evidence, level):
