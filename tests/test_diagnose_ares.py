@@ -69,9 +69,10 @@ FOREIGN_KINDS = sorted(set(ARES_FOREIGN) - {"abs_beta_alpha"})
 
 
 @pytest.mark.xfail(run=False, reason="a confident wrong cause: the drawn backlash is named Cm:qhat -5.43 +- 0.24 with an "
-                                     "elevator delay of 1.0 ms; the split-record test does not tell it from damping (a motion "
-                                     "test refused it, but also true EFTV pitch-damping changes: see "
-                                     "selection.split_consistency; issue 11 stays open on it)")
+                                     "elevator delay of 1.0 ms; neither form test tells it from damping (Cm:qhat split p = 0.021 "
+                                     "in equation error, 0.045 in the replayed outputs; a motion test refused it, but also "
+                                     "true EFTV pitch-damping changes: see selection.split_consistency; issue 11 stays "
+                                     "open on it)")
 def test_foreign_effect_on_ares_gets_no_confident_wrong_cause(repo_root, tmp_path):
     """One of the foreign effects (hysteresis, a moment varying in time), by the seed."""
     rng = np.random.default_rng([SEED, 7, 99])
