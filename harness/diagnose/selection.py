@@ -72,6 +72,7 @@ MAX_CAUSES = 4  # forward selection stops after this many causes (each step cost
 # effectiveness acts through all of its own tables; a library term in one coefficient is its approximation)
 BIC_EQUIVALENT = 2.0
 MAX_SCALE = 2.0  # the line search of the replay test goes at most twice as far as equation error's values
+HELD_RESCALE = 1.0  # ... and rescales an entered cause's change of the outputs by at most +-100 %
 
 
 @dataclass
@@ -166,10 +167,18 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
     chosen, replayed, split = [], mismatch.replayed, None
     steps, dropped, refused = [], [], []
     pool = list(candidates.screened) if mismatch.significant else []
+    entered = []  # each entered cause's change of the outputs: the current model may rescale them (below)
     while pool and len(chosen) < MAX_CAUSES:
         current = z - replayed
-        rss0 = np.sum(current**2, axis=0)
         n_each = np.array([effective_samples(current[:, j]) for j in range(current.shape[1])])
+        # the current model at its best along the entered causes' changes: each entered at equation error's
+        # values, and a misfit of a large cause's size would otherwise be soaked up by the next candidate
+        # (the demo record: after its 0.75 deg alpha bias, five Cm candidates at LR 23-32, each at 0.28 of
+        # its values)
+        held = np.stack(entered, axis=2) if entered else np.zeros((n, z.shape[1], 0))
+        held_bounds = [(-HELD_RESCALE, HELD_RESCALE)] * held.shape[2]
+        held_theta, rss0 = best_fit(current, held, n_each, held_bounds) if entered else (np.zeros(0),
+                                                                                           np.sum(current**2, axis=0))
         k0 = sum(h.k for h in chosen)
         pool = [h for h in pool if not _conflicts(h, chosen)]
         fits = []
@@ -187,7 +196,10 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
                 dropped.append({"label": h.key, "reason": "its replay gave non-finite outputs"})
                 pool.remove(h)
                 continue
-            scale, rss1 = best_along(current, y - replayed, n_each)
+            theta, rss1 = best_fit(current, np.concatenate([held, (y - replayed)[:, :, None]], axis=2), n_each,
+                                   held_bounds + [(0.0, MAX_SCALE)], starts=[np.append(held_theta, 0.0),
+                                                                             np.append(held_theta, 1.0)])
+            scale = float(theta[-1])
             lr, p = likelihood_ratio(rss0, rss1, n_each, h.k)
             trials.append({"hypothesis": h, "values": values, "causes": causes, "replayed": y, "lr": lr,
                            "p_value": p, "bic": bic(rss1, n_each, n, k0 + h.k), "scale": scale})
@@ -232,6 +244,7 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
             break
         log(f"  entered {best['hypothesis'].key} (form test: p = {best['split']['p_value']:.2g})")
         chosen = chosen + [best["hypothesis"]]
+        entered.append(best["replayed"] - replayed)
         replayed = best["replayed"]
         split = best["split"]
         pool = _next_pool(candidates, chosen, best["values"], records.surfaces, candidates.level)
@@ -268,19 +281,55 @@ def best_along(residual, change, n_each, largest=MAX_SCALE):
     (float, ndarray)
         ``c`` and the residual sums of squares per channel there.
     """
+    theta, rss = best_fit(residual, np.asarray(change, dtype=float)[:, :, None], n_each, [(0.0, largest)])
+    return float(theta[0]), rss
+
+
+def best_fit(residual, directions, n_each, bounds, starts=()):
+    """The most likely combination of output changes: ``residual ~ directions @ theta`` within ``bounds``.
+
+    The likelihood is that of :func:`harness.diagnose.significance.likelihood_ratio` (per channel an
+    unknown variance on its effective sample size): ``theta`` minimises ``sum_j n_j log RSS_j(theta)``,
+    ``RSS_j`` quadratic in ``theta`` (L-BFGS-B from zero, from one in the last direction and from
+    ``starts``, the best kept).
+
+    Parameters
+    ----------
+    residual : ndarray (N, ny)
+    directions : ndarray (N, ny, m)
+    n_each : ndarray (ny,)
+    bounds : list of (low, high)
+    starts : sequence of ndarray (m,)
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        ``theta`` (m,) and the residual sums of squares per channel there.
+    """
     rr = np.sum(residual**2, axis=0)
-    rd = np.sum(residual * change, axis=0)
-    dd = np.sum(change**2, axis=0)
+    b = np.einsum("iak,ia->ak", directions, residual)
+    g = np.einsum("iak,ial->akl", directions, directions)
+    n_each = np.asarray(n_each, dtype=float)
 
-    def rss(c):
-        return np.maximum(rr - 2.0 * c * rd + c * c * dd, 1e-300)
+    def rss(theta):
+        return np.maximum(rr - 2.0 * b @ theta + np.einsum("k,akl,l->a", theta, g, theta), 1e-300)
 
-    found = optimize.minimize_scalar(lambda c: float(np.sum(n_each * np.log(rss(c)))), bounds=(0.0, largest),
-                                     method="bounded", options={"xatol": 1e-4})
-    # the ends and the values themselves checked too: a bounded search stops short of its bound by its
-    # tolerance, and the test is never worse than at the equation-error values
-    scale = min((float(found.x), 0.0, 1.0), key=lambda c: float(np.sum(n_each * np.log(rss(c)))))
-    return scale, rss(scale)
+    def cost(theta):
+        r = rss(theta)
+        gradient = np.einsum("a,ak->k", n_each / r, 2.0 * (np.einsum("akl,l->ak", g, theta) - b))
+        return float(np.sum(n_each * np.log(r))), gradient
+
+    m = directions.shape[2]
+    last = np.zeros(m)
+    last[-1] = 1.0
+    best = None
+    for start in [np.zeros(m), last, *starts]:
+        start = np.clip(np.asarray(start, dtype=float), [lo for lo, _ in bounds], [hi for _, hi in bounds])
+        found = optimize.minimize(cost, start, jac=True, method="L-BFGS-B", bounds=bounds)
+        for theta in (found.x, start):  # never worse than where it started
+            if best is None or cost(theta)[0] < cost(best)[0]:
+                best = np.array(theta, dtype=float)
+    return best, rss(best)
 
 
 def _entry_order(trials):
