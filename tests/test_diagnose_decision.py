@@ -12,7 +12,7 @@ import numpy as np
 from scipy import stats
 
 from harness.diagnose.mismatch import Mismatch, combine, confirm
-from harness.diagnose.selection import best_along, split_consistency
+from harness.diagnose.selection import best_along, best_fit, split_consistency
 from harness.diagnose.significance import TestLevel, likelihood_ratio, wald_test
 
 
@@ -48,6 +48,20 @@ def test_line_search_of_the_replay_test_finds_the_least_squares_scale():
     grid = np.linspace(0.0, 2.0, 20_001)
     loglik = [-np.sum(n_each * np.log(np.sum((residual2 - c * change2) ** 2, axis=0))) for c in grid]
     assert abs(best_along(residual2, change2, n_each)[0] - grid[int(np.argmax(loglik))]) < 2e-3
+
+
+def test_best_fit_of_several_output_changes_is_least_squares_on_one_channel():
+    rng = np.random.default_rng(12)
+    directions = rng.normal(size=(600, 1, 2))
+    residual = directions[:, :, 0] * 0.3 + directions[:, :, 1] * 0.6 + 0.4 * rng.normal(size=(600, 1))
+    theta, rss = best_fit(residual, directions, np.array([600.0]), [(-1.0, 1.0), (0.0, 2.0)])
+    by_hand, *_ = np.linalg.lstsq(directions[:, 0, :], residual[:, 0], rcond=None)
+    assert np.allclose(theta, by_hand, atol=1e-4)
+    assert np.isclose(rss[0], np.sum((residual[:, 0] - directions[:, 0, :] @ by_hand) ** 2), rtol=1e-6)
+    # a bound that binds: the second change held at 0, the first then fitted alone
+    theta, _ = best_fit(-residual, directions, np.array([600.0]), [(-1.0, 1.0), (0.0, 2.0)])
+    alone = float(directions[:, 0, 0] @ -residual[:, 0] / (directions[:, 0, 0] @ directions[:, 0, 0]))
+    assert theta[1] == 0.0 and abs(theta[0] - alone) < 1e-4
 
 
 def test_replay_test_with_the_line_search_keeps_its_level_under_the_null():
