@@ -27,8 +27,9 @@ which the record cannot tell apart, a mechanism before a library term (``BIC_EQU
 likelihood ratio is evaluated at the best point of the line from the current model to the
 candidate's replay at its equation-error values (:func:`best_along`: equation error's values carry
 the errors-in-variables bias of the measured states, and at them a true cause's replay can fit
-worse than none), not at the output-error optimum: it is at most the optimum's, so the test errs on
-the side of naming nothing. A candidate whose
+worse than none), against and together with the entered causes' changes of the outputs rescaled at
+their best (:func:`best_fit`), not at the output-error optimum: it is at most the optimum's, so the
+test errs on the side of naming nothing. A candidate whose
 replay diverges is dropped with its reason.
 
 *Form* (lack of fit), a condition of entry, tested twice: in equation error (:func:`split_consistency`),
