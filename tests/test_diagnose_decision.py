@@ -12,8 +12,8 @@ import numpy as np
 from scipy import stats
 
 from harness.diagnose.mismatch import Mismatch, combine, confirm
-from harness.diagnose.selection import best_along, best_fit, split_consistency
-from harness.diagnose.significance import TestLevel, likelihood_ratio, wald_test
+from harness.diagnose.selection import split_consistency
+from harness.diagnose.significance import TestLevel, wald_test
 
 
 def test_wald_test_rejects_at_its_level_under_the_null():
@@ -27,57 +27,6 @@ def test_wald_test_rejects_at_its_level_under_the_null():
     d = np.array([1.0, -2.0])
     assert np.isclose(wald_test(d, cov)[0], d @ np.linalg.solve(cov, d))
     assert np.isclose(wald_test(d, cov)[1], stats.chi2.sf(d @ np.linalg.solve(cov, d), 2))
-
-
-def test_line_search_of_the_replay_test_finds_the_least_squares_scale():
-    rng = np.random.default_rng(11)
-    change = rng.normal(size=(800, 1))
-    residual = 0.6 * change + 0.5 * rng.normal(size=(800, 1))
-    scale, rss = best_along(residual, change, np.array([800.0]))
-    # one channel: the likelihood is largest where the sum of squares is least, c = <r, d> / <d, d>
-    by_hand = float(residual[:, 0] @ change[:, 0] / (change[:, 0] @ change[:, 0]))
-    assert abs(scale - by_hand) < 1e-3
-    assert np.isclose(rss[0], np.sum((residual - by_hand * change) ** 2), rtol=1e-6)
-    # a change that points the other way: the line stops at the current model (c = 0, nothing gained)
-    scale, rss = best_along(-residual, change, np.array([800.0]))
-    assert scale < 1e-3 and np.isclose(rss[0], np.sum(residual**2), rtol=1e-6)
-    # two channels of different effective sizes: the maximum of sum n_j log(1 / RSS_j(c)) on a fine grid
-    change2 = rng.normal(size=(800, 2))
-    residual2 = change2 * [0.3, 1.4] + rng.normal(size=(800, 2)) * [0.2, 0.9]
-    n_each = np.array([800.0, 150.0])
-    grid = np.linspace(0.0, 2.0, 20_001)
-    loglik = [-np.sum(n_each * np.log(np.sum((residual2 - c * change2) ** 2, axis=0))) for c in grid]
-    assert abs(best_along(residual2, change2, n_each)[0] - grid[int(np.argmax(loglik))]) < 2e-3
-
-
-def test_best_fit_of_several_output_changes_is_least_squares_on_one_channel():
-    rng = np.random.default_rng(12)
-    directions = rng.normal(size=(600, 1, 2))
-    residual = directions[:, :, 0] * 0.3 + directions[:, :, 1] * 0.6 + 0.4 * rng.normal(size=(600, 1))
-    theta, rss = best_fit(residual, directions, np.array([600.0]), [(-1.0, 1.0), (0.0, 2.0)])
-    by_hand, *_ = np.linalg.lstsq(directions[:, 0, :], residual[:, 0], rcond=None)
-    assert np.allclose(theta, by_hand, atol=1e-4)
-    assert np.isclose(rss[0], np.sum((residual[:, 0] - directions[:, 0, :] @ by_hand) ** 2), rtol=1e-6)
-    # a bound that binds: the second change held at 0, the first then fitted alone
-    theta, _ = best_fit(-residual, directions, np.array([600.0]), [(-1.0, 1.0), (0.0, 2.0)])
-    alone = float(directions[:, 0, 0] @ -residual[:, 0] / (directions[:, 0, 0] @ directions[:, 0, 0]))
-    assert theta[1] == 0.0 and abs(theta[0] - alone) < 1e-4
-
-
-def test_replay_test_with_the_line_search_keeps_its_level_under_the_null():
-    # noise that the candidate's change does not explain: LR at the best c >= 0 is zero half the time and
-    # chi-squared(1) otherwise (Self and Liang 1987), so P(LR > chi2_1 quantile at 10 %) = 5 %
-    rng = np.random.default_rng(5)
-    n, draws, exceed = 400, 2000, 0
-    critical = stats.chi2.isf(0.10, 1)
-    for _ in range(draws):
-        change = rng.normal(size=(n, 1)) * 0.1
-        residual = rng.normal(size=(n, 1))
-        _, rss1 = best_along(residual, change, np.array([float(n)]))
-        lr, _ = likelihood_ratio(np.sum(residual**2, axis=0), rss1, [float(n)], 1)
-        exceed += lr > critical
-    # binomial standard error sqrt(0.05 * 0.95 / 2000) = 0.0049: four of them
-    assert abs(exceed / draws - 0.05) < 0.02
 
 
 def _evidence(residual, rate_hz=40.0):

@@ -128,7 +128,7 @@ def _alternatives(selection, chosen_labels):
             why = (f"passes the test (p = {t['p_value']:.2g}) but a candidate with a lower BIC entered first, and "
                    f"this one adds nothing significant after it")
         elif t["lr"] <= 0:
-            why = f"the replayed outputs fit no better with it, however scaled (LR {t['lr']:.1f})"
+            why = f"with its equation-error estimate the replayed outputs fit worse (LR {t['lr']:.1f})"
         else:
             why = (f"its improvement of the replayed outputs is not significant (LR {t['lr']:.1f}, "
                    f"p = {t['p_value']:.2g})")

@@ -24,12 +24,13 @@ parameter that changes how a segment starts, such as an air-data scale factor, c
 spread; sensor causes are therefore also checked against the flight-path reconstruction (below).
 Among the candidates confirmed, the lowest BIC on the replay likelihood enters; within 2 BIC units,
 which the record cannot tell apart, a mechanism before a library term (``BIC_EQUIVALENT``). The
-likelihood ratio is evaluated at the best point of the line from the current model to the
-candidate's replay at its equation-error values (:func:`best_along`: equation error's values carry
-the errors-in-variables bias of the measured states, and at them a true cause's replay can fit
-worse than none), against and together with the entered causes' changes of the outputs rescaled at
-their best (:func:`best_fit`), not at the output-error optimum: it is at most the optimum's, so the
-test errs on the side of naming nothing. A candidate whose
+likelihood ratio is evaluated at the equation-error estimate, not at the output-error optimum: it
+is smaller than the optimum's, so the test errs on the side of naming nothing. (Taken instead at the
+best point of the line from the current model to that estimate, it named a Cl-beta that the test at
+the estimate misses, ARES +0.0084 drawn beside a yaw-damping change, LR 14.6 against 4.4; but on the
+EFTV's null records it named Cn and Cl in abs(beta) on 5 of 50, seeds 90000-90099, against none: the
+replay of the nominal model starts every segment from noisy measured states, and a free scale lets a
+candidate fit that noise's response, which its equation-error value does not.) A candidate whose
 replay diverges is dropped with its reason.
 
 *Form* (lack of fit), a condition of entry, tested twice: in equation error (:func:`split_consistency`),
@@ -56,7 +57,7 @@ import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy import optimize, stats
+from scipy import stats
 
 from harness.diagnose.check import kinematic_flow
 from harness.diagnose.hypotheses import MAX_LAG_S, NOISE_SHARE_MAX, joint_fit, noise_correction, propose
@@ -72,8 +73,6 @@ MAX_CAUSES = 4  # forward selection stops after this many causes (each step cost
 # Assoc. 90, 773-795): between candidates the record cannot tell apart, the mechanism is named (a control's
 # effectiveness acts through all of its own tables; a library term in one coefficient is its approximation)
 BIC_EQUIVALENT = 2.0
-MAX_SCALE = 2.0  # the line search of the replay test goes at most twice as far as equation error's values
-HELD_RESCALE = 1.0  # ... and rescales an entered cause's change of the outputs by at most +-100 %
 
 
 @dataclass
@@ -168,18 +167,10 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
     chosen, replayed, split = [], mismatch.replayed, None
     steps, dropped, refused = [], [], []
     pool = list(candidates.screened) if mismatch.significant else []
-    entered = []  # each entered cause's change of the outputs: the current model may rescale them (below)
     while pool and len(chosen) < MAX_CAUSES:
         current = z - replayed
+        rss0 = np.sum(current**2, axis=0)
         n_each = np.array([effective_samples(current[:, j]) for j in range(current.shape[1])])
-        # the current model at its best along the entered causes' changes: each entered at equation error's
-        # values, and a misfit of a large cause's size would otherwise be soaked up by the next candidate
-        # (the demo record: after its 0.75 deg alpha bias, five Cm candidates at LR 23-32, each at 0.28 of
-        # its values)
-        held = np.stack(entered, axis=2) if entered else np.zeros((n, z.shape[1], 0))
-        held_bounds = [(-HELD_RESCALE, HELD_RESCALE)] * held.shape[2]
-        held_theta, rss0 = best_fit(current, held, n_each, held_bounds) if entered else (np.zeros(0),
-                                                                                           np.sum(current**2, axis=0))
         k0 = sum(h.k for h in chosen)
         pool = [h for h in pool if not _conflicts(h, chosen)]
         fits = []
@@ -197,13 +188,10 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
                 dropped.append({"label": h.key, "reason": "its replay gave non-finite outputs"})
                 pool.remove(h)
                 continue
-            theta, rss1 = best_fit(current, np.concatenate([held, (y - replayed)[:, :, None]], axis=2), n_each,
-                                   held_bounds + [(0.0, MAX_SCALE)], starts=[np.append(held_theta, 0.0),
-                                                                             np.append(held_theta, 1.0)])
-            scale = float(theta[-1])
+            rss1 = np.sum((z - y) ** 2, axis=0)
             lr, p = likelihood_ratio(rss0, rss1, n_each, h.k)
             trials.append({"hypothesis": h, "values": values, "causes": causes, "replayed": y, "lr": lr,
-                           "p_value": p, "bic": bic(rss1, n_each, n, k0 + h.k), "scale": scale})
+                           "p_value": p, "bic": bic(rss1, n_each, n, k0 + h.k)})
         if not trials:
             break
         # equation error discovered the candidates (the screen); the replayed outputs must show each too: its
@@ -236,16 +224,14 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
         steps.append([{"label": t["hypothesis"].key, "summary": t["causes"][-1].sentence(), "lr": t["lr"],
                        "p_value": t["p_value"], "bic": t["bic"], "passed": ok, "entered": t is best,
                        "split_p_value": t["split"]["p_value"] if "split" in t else None,
-                       "output_split_p_value": t["output_split"]["p_value"] if "output_split" in t else None,
-                       "scale": t["scale"]}
+                       "output_split_p_value": t["output_split"]["p_value"] if "output_split" in t else None}
                       for t, ok in zip(trials, passed)])
-        log(f"selection step {len(steps)}: " + ", ".join(f"{t['hypothesis'].key} LR {t['lr']:.1f} (at {t['scale']:.2f} of its values)" for t in
+        log(f"selection step {len(steps)}: " + ", ".join(f"{t['hypothesis'].key} LR {t['lr']:.1f}" for t in
                                                          sorted(trials, key=lambda t: -t["lr"])[:4]))
         if best is None:
             break
         log(f"  entered {best['hypothesis'].key} (form test: p = {best['split']['p_value']:.2g})")
         chosen = chosen + [best["hypothesis"]]
-        entered.append(best["replayed"] - replayed)
         replayed = best["replayed"]
         split = best["split"]
         pool = _next_pool(candidates, chosen, best["values"], records.surfaces, candidates.level)
@@ -253,84 +239,6 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
         log(f"  refused {r['label']} at step {r['step']}: {r['why']}")
     values = joint_fit(chosen, candidates.evidence) if chosen else []
     return Selection(chosen, _causes(chosen, values), replayed, steps, dropped, level, split, refused)
-
-
-def best_along(residual, change, n_each, largest=MAX_SCALE):
-    """The best point of the line from the current model to the candidate's replay, in the outputs.
-
-    The candidate's replay at its equation-error values changes the outputs by ``change``; the
-    outputs at a fraction ``c`` of the way are taken as ``current + c * change`` (an effect small
-    against the flight is linear in its size), and ``c`` in ``[0, largest]`` maximises the
-    likelihood (per channel an unknown variance on its effective sample size). Equation error's
-    estimates carry the errors-in-variables bias of the measured states (output error then
-    removes it): evaluated at those values, the replay of a true cause can fit worse than the model
-    without it (measured: an ARES Cl:beta of +0.0084 drawn, +0.0113 +- 0.0011 by equation error,
-    LR -25 at its values).
-
-    Parameters
-    ----------
-    residual : ndarray (N, ny)
-        Measured minus the current model's replay.
-    change : ndarray (N, ny)
-        The candidate's replay minus the current model's.
-    n_each : ndarray (ny,)
-        Effective sample sizes of the current residual.
-    largest : float
-
-    Returns
-    -------
-    (float, ndarray)
-        ``c`` and the residual sums of squares per channel there.
-    """
-    theta, rss = best_fit(residual, np.asarray(change, dtype=float)[:, :, None], n_each, [(0.0, largest)])
-    return float(theta[0]), rss
-
-
-def best_fit(residual, directions, n_each, bounds, starts=()):
-    """The most likely combination of output changes: ``residual ~ directions @ theta`` within ``bounds``.
-
-    The likelihood is that of :func:`harness.diagnose.significance.likelihood_ratio` (per channel an
-    unknown variance on its effective sample size): ``theta`` minimises ``sum_j n_j log RSS_j(theta)``,
-    ``RSS_j`` quadratic in ``theta`` (L-BFGS-B from zero, from one in the last direction and from
-    ``starts``, the best kept).
-
-    Parameters
-    ----------
-    residual : ndarray (N, ny)
-    directions : ndarray (N, ny, m)
-    n_each : ndarray (ny,)
-    bounds : list of (low, high)
-    starts : sequence of ndarray (m,)
-
-    Returns
-    -------
-    (ndarray, ndarray)
-        ``theta`` (m,) and the residual sums of squares per channel there.
-    """
-    rr = np.sum(residual**2, axis=0)
-    b = np.einsum("iak,ia->ak", directions, residual)
-    g = np.einsum("iak,ial->akl", directions, directions)
-    n_each = np.asarray(n_each, dtype=float)
-
-    def rss(theta):
-        return np.maximum(rr - 2.0 * b @ theta + np.einsum("k,akl,l->a", theta, g, theta), 1e-300)
-
-    def cost(theta):
-        r = rss(theta)
-        gradient = np.einsum("a,ak->k", n_each / r, 2.0 * (np.einsum("akl,l->ak", g, theta) - b))
-        return float(np.sum(n_each * np.log(r))), gradient
-
-    m = directions.shape[2]
-    last = np.zeros(m)
-    last[-1] = 1.0
-    best = None
-    for start in [np.zeros(m), last, *starts]:
-        start = np.clip(np.asarray(start, dtype=float), [lo for lo, _ in bounds], [hi for _, hi in bounds])
-        found = optimize.minimize(cost, start, jac=True, method="L-BFGS-B", bounds=bounds)
-        for theta in (found.x, start):  # never worse than where it started
-            if best is None or cost(theta)[0] < cost(best)[0]:
-                best = np.array(theta, dtype=float)
-    return best, rss(best)
 
 
 def _entry_order(trials):
