@@ -197,9 +197,9 @@ KINDS = ["null", "longitudinal", "lateral", "control", "cg", "sensor", "two", "f
 # out 2.0-4.4 % small every time (+3.8 to +5.0 standard errors over HARNESS_FAMILY_SEED 1-3, lateral and two at
 # once; the "two" case was a known miss for it). With ramps the same cases give -0.4 to +1.7 standard errors
 # (0.1-1.2 %), and "two" passes at the default seed.
-CONTROL_SPLIT = ("the elevator's effectiveness is named, 0.66606 +- 0.00006 against 0.66564 drawn: 0.06 % off, but "
-                 "6.8 output-error standard errors (a bound of 0.01 % is optimistic; measured with the union mismatch "
-                 "test and the 0.25 s running-RMS split, which no longer refuses it)")
+CONTROL_SPLIT = ("the elevator's effectiveness is named, 0.66605 +- 0.00010 against 0.66564 drawn: 0.06 % off, but "
+                 "4.1 output-error standard errors (a bound of 0.015 % is optimistic; measured with output error "
+                 "fitting the segments' initial states and the two-domain form test; 6.8 before them)")
 CASES = ["null", "longitudinal", "lateral",
          pytest.param("control", marks=pytest.mark.xfail(reason=CONTROL_SPLIT, strict=False)), "cg", "sensor",
          "two", "foreign"]
