@@ -199,7 +199,7 @@ KINDS = ["null", "longitudinal", "lateral", "control", "cg", "sensor", "two", "f
 # (0.1-1.2 %), and "two" passes at the default seed.
 CONTROL_SPLIT = ("the elevator's effectiveness is named, 0.66605 +- 0.00010 against 0.66564 drawn: 0.06 % off, but "
                  "4.1 output-error standard errors (a bound of 0.015 % is optimistic; measured with output error "
-                 "fitting the segments' initial states and the two-domain form test; 6.8 before them)")
+                 "fitting the segments' initial states and the two-domain form test; 6.8 when last measured before)")
 CASES = ["null", "longitudinal", "lateral",
          pytest.param("control", marks=pytest.mark.xfail(reason=CONTROL_SPLIT, strict=False)), "cg", "sensor",
          "two", "foreign"]
