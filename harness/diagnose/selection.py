@@ -201,12 +201,15 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
         best = None
         for t in _entry_order([t for t, ok in zip(trials, passed) if ok]):
             t["split"] = split_consistency(chosen + [t["hypothesis"]], candidates.evidence, level)
-            t["output_split"] = output_split(current, t["replayed"] - replayed, records.rate_hz, level)
             # refused for its form only when both domains show it (an intersection-union test, level alpha):
-            # each has a bias of its own, and on a record one of them is clean (see the module docstring)
-            wrong_form = t["split"]["significant"] and t["output_split"]["significant"]
-            log(f"  form of {t['hypothesis'].key}: equation error p = {t['split']['p_value']:.2g}, "
-                f"outputs p = {t['output_split']['p_value']:.2g}")
+            # each has a bias of its own, and on a record one of them is clean (see the module docstring);
+            # the outputs are asked only when equation error rejects
+            t["output_split"] = (output_split(current, t["replayed"] - replayed, records.rate_hz, level)
+                                 if t["split"]["significant"] else None)
+            wrong_form = t["output_split"] is not None and t["output_split"]["significant"]
+            if t["output_split"] is not None:
+                log(f"  form of {t['hypothesis'].key}: equation error p = {t['split']['p_value']:.2g}, "
+                    f"outputs p = {t['output_split']['p_value']:.2g}")
             kinematic = kinematic_agreement(t["causes"][-1], data, records.rate_hz, level)
             if not wrong_form and not (kinematic and kinematic["significant"]):
                 best = t
@@ -224,7 +227,7 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
         steps.append([{"label": t["hypothesis"].key, "summary": t["causes"][-1].sentence(), "lr": t["lr"],
                        "p_value": t["p_value"], "bic": t["bic"], "passed": ok, "entered": t is best,
                        "split_p_value": t["split"]["p_value"] if "split" in t else None,
-                       "output_split_p_value": t["output_split"]["p_value"] if "output_split" in t else None}
+                       "output_split_p_value": t["output_split"]["p_value"] if t.get("output_split") else None}
                       for t, ok in zip(trials, passed)])
         log(f"selection step {len(steps)}: " + ", ".join(f"{t['hypothesis'].key} LR {t['lr']:.1f}" for t in
                                                          sorted(trials, key=lambda t: -t["lr"])[:4]))
