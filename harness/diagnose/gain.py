@@ -60,7 +60,7 @@ def measure_gain(causes, records, checks, level, seed=0):
         after = sim([v for c in causes for v in c.values.values()])
     except (HarnessError, ValueError) as error:  # a replay diverged, a variant not writable
         return Gain(None, failure=f"the validation replay failed: {error}")
-    floor = floor_of(sim._empty(), valid, channels, records.documented, seed + 1, base=before)
+    floor = floor_of(sim.without_causes(), valid, channels, records.documented, seed + 1, base=before)
     table = channel_table(valid, before, channels, floor, level)
     noise = channel_noise(valid[channels + ["time_s"]], records.documented)
     out = {}

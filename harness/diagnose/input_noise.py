@@ -22,6 +22,8 @@ level measured from the record itself (third differences) also holds the surface
 (EFTV aileron 0.00037 rad against 0.0002 documented) and would over-correct.
 """
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from harness.diagnose.replay import column_of
@@ -31,6 +33,7 @@ __all__ = ["InputNoiseCorrection", "input_noise_levels", "input_noise_correction
 STEP_OF_BOUND = 0.5  # the difference step of grad P, in parameter bounds (P is smooth on that scale)
 
 
+@dataclass
 class InputNoiseCorrection:
     """What :func:`input_noise_correction` found.
 
@@ -44,8 +47,9 @@ class InputNoiseCorrection:
         Replays flown for it.
     """
 
-    def __init__(self, delta, levels, replays):
-        self.delta, self.levels, self.replays = delta, levels, replays
+    delta: np.ndarray
+    levels: dict
+    replays: int
 
 
 def input_noise_levels(records):

@@ -17,6 +17,7 @@ written per value, as before. The numbers a property holds are the ones the XML 
 (10 significant digits), so a replay is the one a variant written with constants gives.
 """
 
+import copy
 import multiprocessing.util
 import os
 import shutil
@@ -210,26 +211,23 @@ class CausesReplay:
 
     def with_states(self, states):
         """The same replay flown from other initial states (a DataFrame like ``states``)."""
-        other = CausesReplay.__new__(CausesReplay)
-        other.__dict__.update(self.__dict__)
-        other.states = states
-        return other
+        return self._with(states=states)
 
     def with_data(self, data):
         """The same replay driven by another copy of the record (its inputs changed, e.g. noise added)."""
-        other = CausesReplay.__new__(CausesReplay)
-        other.__dict__.update(self.__dict__)
-        other.data = data
-        return other
+        return self._with(data=data)
+
+    def without_causes(self):
+        """The same replay of the nominal model."""
+        return self._with(templates=[], names=[])
 
     def nominal(self):
         """The nominal model's replay."""
-        return CausesReplay.__call__(self._empty(), [])
+        return CausesReplay.__call__(self.without_causes(), [])
 
-    def _empty(self):
-        other = CausesReplay.__new__(CausesReplay)
-        other.__dict__.update(self.__dict__)
-        other.templates, other.names = [], []
+    def _with(self, **attributes):
+        other = copy.copy(self)
+        other.__dict__.update(attributes)
         return other
 
 
