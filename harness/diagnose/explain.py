@@ -16,7 +16,7 @@ def residual_location(evidence, hypothesis=None):
     hypothesis : harness.diagnose.hypotheses.Hypothesis, optional
         When given, the residual it leaves; else the nominal one.
     """
-    residual = evidence.residual if hypothesis is None else hypothesis.residual_after
+    residual = evidence.residual if hypothesis is None else hypothesis.residual_left(evidence)
     out = {}
     terms = evidence.terms
     for j, name in enumerate(COEFFICIENTS):

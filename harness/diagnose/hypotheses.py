@@ -50,8 +50,8 @@ from harness.diagnose.coefficients import COEFFICIENTS
 from harness.diagnose.significance import detectable, effective_samples, holm
 from harness.ident.covariance import coloured_covariance
 
-__all__ = ["Hypothesis", "Candidates", "propose", "fit", "joint_fit", "detectability", "noise_correction",
-           "MAX_LAG_S"]
+__all__ = ["Hypothesis", "Candidates", "propose", "rescreen", "fit", "joint_fit", "detectability",
+           "noise_correction", "MAX_LAG_S"]
 
 MAX_LAG_S = 5.0  # residual autocorrelation kept to 5 s in the coloured bounds
 MOMENTS = [COEFFICIENTS.index(c) for c in ("Cl", "Cm", "Cn")]
@@ -83,7 +83,6 @@ class Hypothesis:
     std_white: np.ndarray = None
     rss_each: np.ndarray = None
     explained: float = 0.0
-    residual_after: np.ndarray = None
     z: float = 0.0
     p_value: float = 1.0
     noise_design: list = field(default_factory=list)
@@ -102,6 +101,11 @@ class Hypothesis:
     def key(self):
         return self.cause.label if self.cause.kind != "aero" else f"aero:{self.params[0]}"
 
+    def residual_left(self, evidence):
+        """The coefficient residual (N, 6) of ``evidence`` that the fitted parameters leave (computed when
+        asked: a copy per candidate holds 3.5 MB on a 30-minute record, and only the best's is used)."""
+        return evidence.residual - self.sensitivities @ self.theta
+
 
 @dataclass
 class Candidates:
@@ -113,6 +117,9 @@ class Candidates:
         Candidates whose parameter differs from zero at the test level, best (largest |z|) first.
     rejected : list of Hypothesis
         The others.
+    pool : list of Hypothesis
+        Every candidate in the order they were built (the selection screens them again on the residual its
+        causes leave, :func:`rescreen`).
     evidence : harness.diagnose.evidence.Evidence
         The evidence with the weights the fits used.
     n_each : ndarray (6,)
@@ -124,6 +131,7 @@ class Candidates:
     evidence: object
     n_each: np.ndarray
     level: object = None
+    pool: list = field(default_factory=list)
     notes: list = field(default_factory=list)  # screened candidates outside their physical range: label, summary, reason
 
 
@@ -225,7 +233,6 @@ def fit(hypothesis, evidence, coloured=True):
     hypothesis.theta, hypothesis.std, hypothesis.std_white = theta, std, std_white
     hypothesis.rss_each = np.maximum(np.sum(after**2, axis=0), 1e-300)
     hypothesis.explained = 1.0 - rss / rss0 if rss0 > 0 else 0.0
-    hypothesis.residual_after = after / w[None, :]
     hypothesis.cause = hypothesis.cause.with_estimates(dict(zip(hypothesis.params, theta)),
                                                        dict(zip(hypothesis.params, std)), "equation error")
     hypothesis.z = float(np.max(np.abs(theta) / np.maximum(std, 1e-300)))
@@ -306,7 +313,7 @@ def aero_term(evidence, coefficient, term):
                       noise_design=_term_noise(evidence, coefficient, term))
 
 
-def aero_candidates(evidence, n_each, level):
+def aero_candidates(evidence):
     """Every library term of the moment coefficients, each a one-parameter candidate tested like the others
     (its coloured-residual bound, Holm over all candidates). A stepwise F test with one inflation factor
     per coefficient (N / N_eff of its residual) missed strong effects: their residual is as coloured as
@@ -316,7 +323,7 @@ def aero_candidates(evidence, n_each, level):
 
 def _effective_weights(evidence, reference):
     """A copy of the evidence weighted by the effective noise level the ``reference`` fit leaves."""
-    after = reference.residual_after
+    after = reference.residual_left(evidence)
     n_each = np.array([effective_samples(after[:, j]) for j in range(len(COEFFICIENTS))])
     level = np.sqrt(np.mean(after**2, axis=0) * evidence.n / n_each)
     return dataclasses.replace(evidence, weight_scale=np.maximum(level, evidence.scale)), n_each
@@ -329,8 +336,18 @@ def propose(evidence, surfaces, level):
     -------
     Candidates
     """
-    n_nominal = np.array([effective_samples(evidence.residual[:, j]) for j in range(len(COEFFICIENTS))])
-    candidates = physical_candidates(evidence, surfaces) + aero_candidates(evidence, n_nominal, level)
+    return _screen(physical_candidates(evidence, surfaces) + aero_candidates(evidence), evidence, level)
+
+
+def rescreen(candidates, evidence):
+    """The candidates of :func:`propose` fitted and screened again on another ``evidence`` of the same record
+    (its residual less what causes already chosen explain), at the same level. The candidates' sensitivities
+    and noise designs depend on the record and the model only, so they are shared, not built again (45 of
+    them hold 300 MB on a 30-minute record)."""
+    return _screen([dataclasses.replace(h) for h in candidates.pool], evidence, candidates.level)
+
+
+def _screen(candidates, evidence, level):
     for h in candidates:
         fit(h, evidence, coloured=False)
     weighted, n_each = _effective_weights(evidence, max(candidates, key=lambda h: h.explained))
@@ -343,7 +360,8 @@ def propose(evidence, surfaces, level):
     outside = [(h, outside_physical_range(h.cause, evidence.chord_m)) for h in screened]
     screened = [h for h, why in outside if why is None]
     dropped = [{"label": h.key, "summary": h.cause.sentence(), "reason": why} for h, why in outside if why]
-    return Candidates(screened, rejected + [h for h, why in outside if why], weighted, n_each, level, notes=dropped)
+    return Candidates(screened, rejected + [h for h, why in outside if why], weighted, n_each, level,
+                      pool=candidates, notes=dropped)
 
 
 # the main parameter of each kind, as a flight-test engineer names it, for "what the record could not see"

@@ -60,7 +60,7 @@ import numpy as np
 from scipy import stats
 
 from harness.diagnose.check import kinematic_flow
-from harness.diagnose.hypotheses import MAX_LAG_S, NOISE_SHARE_MAX, joint_fit, noise_correction, propose
+from harness.diagnose.hypotheses import MAX_LAG_S, NOISE_SHARE_MAX, joint_fit, noise_correction, rescreen
 from harness.diagnose.significance import bic, effective_samples, holm, likelihood_ratio, wald_test
 from harness.diagnose.variant import replay_many
 from harness.ident.covariance import coloured_covariance
@@ -132,14 +132,14 @@ def _conflicts(candidate, chosen):
     return any(set(candidate.params) & set(h.params) for h in chosen)
 
 
-def _next_pool(candidates, chosen, values, surfaces, level):
-    """The candidates of the next step: proposed and screened anew on the equation-error residual that
+def _next_pool(candidates, chosen, values):
+    """The candidates of the next step: fitted and screened anew on the equation-error residual that
     the causes already chosen leave (a weaker cause hides behind a stronger one in the nominal residual)."""
     evidence = candidates.evidence
     explained = sum(h.sensitivities @ np.array([v[p] for p in h.params]) for h, v in zip(chosen, values))
     rest = dataclasses.replace(evidence, residual=evidence.residual - explained, weight_scale=None)
     taken = {p for h in chosen for p in h.params}
-    return [h for h in propose(rest, surfaces, level).screened if not set(h.params) & taken]
+    return [h for h in rescreen(candidates, rest).screened if not set(h.params) & taken]
 
 
 def _causes(chosen, values):
@@ -237,7 +237,7 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
         chosen = chosen + [best["hypothesis"]]
         replayed = best["replayed"]
         split = best["split"]
-        pool = _next_pool(candidates, chosen, best["values"], records.surfaces, candidates.level)
+        pool = _next_pool(candidates, chosen, best["values"])
     for r in refused:
         log(f"  refused {r['label']} at step {r['step']}: {r['why']}")
     values = joint_fit(chosen, candidates.evidence) if chosen else []

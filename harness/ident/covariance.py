@@ -96,9 +96,6 @@ def fisher_information(sensitivities: np.ndarray, weight: np.ndarray) -> np.ndar
     return s.reshape(-1, npar).T @ weighted.reshape(-1, npar)
 
 
-SPECTRUM_BLOCK = 2048  # frequency bins of the double sum formed at once (memory; the sum is the same)
-
-
 def coloured_covariance(
     sensitivities: np.ndarray,
     residuals: np.ndarray,
@@ -149,7 +146,9 @@ def coloured_covariance(
     # pooled autocorrelation over segments, lags -L..L (L: max_lag, or all lags of the longest segment);
     # only the kept lags are formed (a (2N-1, ny, ny) array of all of them is 140 MB at N = 72 000, ny = 11).
     # Both sums go through FFTs of length >= segment + lag (no wrap-around): the autocorrelation as the
-    # inverse transform of V(f) V(f)^H, the double sum by Parseval as sum_f G(f)^H R(f) G(f)
+    # inverse transform of V(f) V(f)^H, the double sum by Parseval as sum_f G(f)^H R(f) G(f). Both are
+    # formed one output channel (row) at a time: the (F, ny, ny) spectra of all pairs at once held 70 MB
+    # each on a 30-minute record of 11 channels, four of them alive together.
     top = longest - 1 if max_lag is None else min(int(max_lag), longest - 1)
     rvv = np.zeros((2 * top + 1, ny, ny))
     for a0, a1 in zip(bounds[:-1], bounds[1:]):
@@ -157,8 +156,9 @@ def coloured_covariance(
         lag = min(top, seg - 1)
         size = next_fast_len(seg + lag, real=True)
         spectrum = np.fft.rfft(v[a0:a1], size, axis=0)  # (F, ny)
-        # c[k, a, b] = sum_m v_a(m + k) v_b(m)
-        c = np.fft.irfft(spectrum[:, :, None] * np.conj(spectrum[:, None, :]), size, axis=0)[: lag + 1].copy()
+        c = np.empty((lag + 1, ny, ny))  # c[k, a, b] = sum_m v_a(m + k) v_b(m)
+        for a in range(ny):
+            c[:, a, :] = np.fft.irfft(spectrum[:, a, None] * np.conj(spectrum), size, axis=0)[: lag + 1]
         rvv[top : top + lag + 1] += c
         rvv[top - lag : top][::-1] += np.transpose(c[1:], (0, 2, 1))  # Rvv(-k)[a, b] = Rvv(k)[b, a]
     rvv /= n
@@ -169,24 +169,19 @@ def coloured_covariance(
         seg = a1 - a0
         lag = min(top, seg - 1)
         size = next_fast_len(seg + lag, real=True)
-        circular = np.zeros((size, ny, ny))  # Rvv at lags 0..lag, then -lag..-1 at the end
-        circular[: lag + 1] = rvv[top : top + lag + 1]
-        if lag:
-            circular[size - lag :] = rvv[top - lag : top]
-        r_f = np.fft.rfft(circular, axis=0)  # (F, ny, ny)
-        del circular
         g_f = np.fft.rfft(g[a0:a1], size, axis=0)  # (F, ny, np)
         weight = np.full(len(g_f), 2.0)  # the one-sided spectrum counts each pair of bins once
         weight[0] = 1.0
         if size % 2 == 0:
             weight[-1] = 1.0
-        # sum_i sum_j g(i)^T Rvv(i - j) g(j) = (1/size) sum_f weight g_f^H R_f g_f, a block of bins at a time
-        # (the products of a 30-minute record at once would hold 200 MB)
-        for f0 in range(0, len(g_f), SPECTRUM_BLOCK):
-            gb = g_f[f0 : f0 + SPECTRUM_BLOCK]
-            product = (r_f[f0 : f0 + SPECTRUM_BLOCK] @ gb).reshape(-1, npar)
-            weighted = (gb * weight[f0 : f0 + SPECTRUM_BLOCK, None, None]).reshape(-1, npar)
-            middle += np.real(np.conj(weighted).T @ product) / size
+        # sum_i sum_j g(i)^T Rvv(i - j) g(j) = (1/size) sum_f weight g_f^H R_f g_f, row a of R_f at a time
+        for a in range(ny):
+            circular = np.zeros((size, ny))  # Rvv[:, a, :] at lags 0..lag, then -lag..-1 at the end
+            circular[: lag + 1] = rvv[top : top + lag + 1, a]
+            if lag:
+                circular[size - lag :] = rvv[top - lag : top, a]
+            row = np.einsum("fb,fbp->fp", np.fft.rfft(circular, axis=0), g_f)  # (R_f g_f)[a], (F, np)
+            middle += np.real(np.conj(g_f[:, a, :] * weight[:, None]).T @ row) / size
     middle = 0.5 * (middle + middle.T)
     cov = m_inv @ middle @ m_inv
     return 0.5 * (cov + cov.T)
