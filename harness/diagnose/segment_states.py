@@ -73,21 +73,25 @@ class SegmentStates:
             frame[s] = frame[s] + STATE_STEPS[s]
             moved.append(simulate.with_states(frame))
         if executor is not None:
-            futures = [executor.submit(fly, theta0) for fly in [simulate] + moved]
-            flown = [f.result() for f in futures]
+            pending = [executor.submit(fly, theta0) for fly in [simulate] + moved]
         else:
-            flown = [fly(theta0) for fly in [simulate] + moved]
-        start = np.asarray(flown[0], dtype=float)
+            pending = [simulate] + moved
+        # each perturbed replay is taken into Phi and let go (a 30-minute record's nine replays are 57 MB)
+        start = np.asarray(pending[0].result() if executor is not None else simulate(theta0), dtype=float)
         self._first = (theta0.copy(), start)  # output error's first call is at theta0: flown once (deterministic)
-        self.phi = np.stack([(np.asarray(y, dtype=float) - start) / STATE_STEPS[s]
-                             for s, y in zip(self.freed, flown[1:])], axis=2)  # (N, ny, n_freed)
+        self.phi = np.empty(start.shape + (len(self.freed),))  # (N, ny, n_freed)
+        for k, s in enumerate(self.freed):
+            y = pending[k + 1].result() if executor is not None else pending[k + 1](theta0)
+            pending[k + 1] = None
+            self.phi[:, :, k] = (np.asarray(y, dtype=float) - start) / STATE_STEPS[s]
         self.scale = 1.0 / np.sqrt(np.maximum(np.var(self.measured - start, axis=0), 1e-300))  # per channel
         self.blocks = segment_bounds(len(self.measured), per_segment)
         self._firsts = np.array([a for a, _ in self.blocks])
-        # the normal equations of every segment at once: A = the weighted Phi, (A^T A)^+ per segment (small
-        # matrices only: a 30-minute record's per-segment pseudo-inverses would be 50 MB, sent to every worker)
-        weighted = self.phi * self.scale[None, :, None] ** 2
-        normal = np.add.reduceat(np.einsum("iak,ial->ikl", self.phi, weighted), self._firsts, axis=0)
+        # the normal equations of every segment: A = the weighted Phi, (A^T A)^+ per segment (small matrices
+        # only: a 30-minute record's per-segment pseudo-inverses would be 50 MB, sent to every worker), a
+        # segment at a time (the weighted Phi and the per-sample products of a whole record are 90 MB)
+        w2 = self.scale**2
+        normal = np.stack([np.einsum("iak,a,ial->kl", self.phi[a:b], w2, self.phi[a:b]) for a, b in self.blocks])
         self._inverse = np.linalg.pinv(normal, rcond=RCOND, hermitian=True)  # (n_segments, n_freed, n_freed)
 
     def reused_for(self, simulate):
