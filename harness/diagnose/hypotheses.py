@@ -57,6 +57,34 @@ MAX_LAG_S = 5.0  # residual autocorrelation kept to 5 s in the coloured bounds
 MOMENTS = [COEFFICIENTS.index(c) for c in ("Cl", "Cm", "Cn")]
 
 
+@dataclass(frozen=True)
+class OneCoefficient:
+    """A design (N, 6, 1) that is zero but in one coefficient, held as that column only: a library term's
+    sensitivity and noise design (34 of the 45 candidates; held dense, they took 160 MB on a 30-minute
+    record).
+
+    Attributes
+    ----------
+    column : int
+        The coefficient's index in :data:`harness.diagnose.coefficients.COEFFICIENTS`.
+    values : ndarray (N,)
+    """
+
+    column: int
+    values: np.ndarray
+
+    def dense(self):
+        """The (N, 6, 1) array."""
+        out = np.zeros((len(self.values), len(COEFFICIENTS), 1))
+        out[:, self.column, 0] = self.values
+        return out
+
+
+def dense(design):
+    """A design as its (N, 6, k) array (:class:`OneCoefficient` expanded)."""
+    return design.dense() if isinstance(design, OneCoefficient) else design
+
+
 @dataclass
 class Hypothesis:
     """One candidate cause and its equation-error fit.
@@ -65,8 +93,9 @@ class Hypothesis:
     ----------
     cause : Cause
         The cause, with its equation-error estimate and standard error.
-    sensitivities : ndarray (N, 6, k)
-        Predicted coefficient residual per unit of each parameter.
+    design : ndarray (N, 6, k) or OneCoefficient
+        Predicted coefficient residual per unit of each parameter, as held (:attr:`sensitivities` gives
+        the array).
     theta, std, std_white : ndarray (k,)
     rss_each : ndarray (6,)
         Weighted residual sum of squares of each coefficient after the fit.
@@ -77,7 +106,7 @@ class Hypothesis:
     """
 
     cause: Cause
-    sensitivities: np.ndarray
+    design: object
     theta: np.ndarray = None
     std: np.ndarray = None
     std_white: np.ndarray = None
@@ -87,7 +116,13 @@ class Hypothesis:
     p_value: float = 1.0
     noise_design: list = field(default_factory=list)
     """``[(angle, D, regressor)]``: how the regressors move with the error of a reconstructed angle
-    (``D`` (N, 6, k) per unit error; ``regressor`` "filtered" or "raw", whether they pass the filter)."""
+    (``D`` (N, 6, k) per unit error, or a :class:`OneCoefficient`; ``regressor`` "filtered" or "raw", whether
+    they pass the filter)."""
+
+    @property
+    def sensitivities(self):
+        """ndarray (N, 6, k): the design as an array."""
+        return dense(self.design)
 
     @property
     def params(self):
@@ -166,6 +201,7 @@ def noise_correction(noise_design, k, evidence):
         m2 = noise[angle]["filtered" if regressor == "filtered" else "raw"]
         m1 = noise[angle]["filtered" if regressor == "filtered" else "cross"]
         jac = _noise_jacobian(evidence, angle)
+        d = dense(d)
         c2 += m2 * np.einsum("tjk,tjl,j->kl", d, d, w2)
         c1 += m1 * np.einsum("tjk,tj,j->k", d, jac, w2)
     return c2, c1
@@ -185,6 +221,7 @@ def compensation_scatter(hypothesis, evidence, theta):
         if replicas is None or len(replicas["filtered"]) < 2 or replicas["filtered"].shape[1] != evidence.n:
             continue
         jac = _noise_jacobian(evidence, angle)
+        d = dense(d)
         he, e = replicas["filtered"], replicas["raw"]
         second = he**2 if regressor == "filtered" else e**2
         first = he**2 if regressor == "filtered" else e * he
@@ -300,15 +337,12 @@ def _term_noise(evidence, coefficient, term):
     if term not in slope or (term in ("alpha2",) and "alpha" not in terms) or (term == "mach_alpha" and "mach" not in terms):
         return []
     angle, values = slope[term]
-    d = np.zeros((evidence.n, len(COEFFICIENTS), 1))
-    d[:, j, 0] = values()
-    return [(angle, d, "filtered")]
+    return [(angle, OneCoefficient(j, values()), "filtered")]
 
 
 def aero_term(evidence, coefficient, term):
     """The candidate ``coefficient:term`` (one library term)."""
-    s = np.zeros((evidence.n, len(COEFFICIENTS), 1))
-    s[:, COEFFICIENTS.index(coefficient), 0] = evidence.terms[term].to_numpy()
+    s = OneCoefficient(COEFFICIENTS.index(coefficient), evidence.terms[term].to_numpy(dtype=float))
     return Hypothesis(Cause("aero", {f"{coefficient}:{term}": 0.0}), s,
                       noise_design=_term_noise(evidence, coefficient, term))
 

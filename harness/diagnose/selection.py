@@ -60,7 +60,7 @@ import numpy as np
 from scipy import stats
 
 from harness.diagnose.check import kinematic_flow
-from harness.diagnose.hypotheses import MAX_LAG_S, NOISE_SHARE_MAX, joint_fit, noise_correction, rescreen
+from harness.diagnose.hypotheses import MAX_LAG_S, NOISE_SHARE_MAX, dense, joint_fit, noise_correction, rescreen
 from harness.diagnose.significance import bic, effective_samples, holm, likelihood_ratio, wald_test
 from harness.diagnose.variant import replay_many
 from harness.ident.covariance import coloured_covariance
@@ -305,10 +305,11 @@ def kinematic_agreement(cause, data, rate_hz, level):
 def _grouped_noise(chosen, group):
     """The chosen causes' noise designs (:attr:`Hypothesis.noise_design`) with their columns split like the
     sensitivities by ``group``; designs of one noise source summed (one realisation acts on all)."""
-    widths = [h.sensitivities.shape[2] for h in chosen]
+    widths = [len(h.params) for h in chosen]
     merged, offset = {}, 0
     for h, width in zip(chosen, widths):
         for source, d, regressor in h.noise_design:
+            d = dense(d)
             full = merged.setdefault((source, regressor), np.zeros((d.shape[0], d.shape[1], sum(widths))))
             full[:, :, offset:offset + width] += d
         offset += width
