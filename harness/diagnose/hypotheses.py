@@ -376,8 +376,8 @@ def propose(evidence, surfaces, level):
 def rescreen(candidates, evidence):
     """The candidates of :func:`propose` fitted and screened again on another ``evidence`` of the same record
     (its residual less what causes already chosen explain), at the same level. The candidates' sensitivities
-    and noise designs depend on the record and the model only, so they are shared, not built again (45 of
-    them hold 300 MB on a 30-minute record)."""
+    and noise designs depend on the record and the model only, so they are shared, not built again (built
+    anew, the 45 added 230 MB at every step on a 30-minute record)."""
     return _screen([dataclasses.replace(h) for h in candidates.pool], evidence, candidates.level)
 
 
