@@ -32,6 +32,19 @@ STATE_STEPS = {"alpha_rad": 1e-4, "beta_rad": 1e-4, "p_radps": 1e-4, "q_radps": 
 RCOND = 1e-8  # a state no output of a segment answers to is left as measured (pseudo-inverse cut)
 
 
+def _fly_each(flights, theta, executor=None):
+    """Each of ``flights`` flown at ``theta``, yielded in order (all submitted at once to ``executor`` when
+    given); no result is held once yielded."""
+    if executor is None:
+        for fly in flights:
+            yield fly(theta)
+        return
+    futures = [executor.submit(fly, theta) for fly in flights]
+    for k in range(len(futures)):
+        future, futures[k] = futures[k], None
+        yield future.result()
+
+
 class SegmentStates:
     """``simulate(theta) -> outputs`` with every segment's initial state fitted to the measured outputs.
 
@@ -72,17 +85,12 @@ class SegmentStates:
             frame = states.copy()
             frame[s] = frame[s] + STATE_STEPS[s]
             moved.append(simulate.with_states(frame))
-        if executor is not None:
-            pending = [executor.submit(fly, theta0) for fly in [simulate] + moved]
-        else:
-            pending = [simulate] + moved
         # each perturbed replay is taken into Phi and let go (a 30-minute record's nine replays are 57 MB)
-        start = np.asarray(pending[0].result() if executor is not None else simulate(theta0), dtype=float)
+        flown = _fly_each([simulate] + moved, theta0, executor)
+        start = np.asarray(next(flown), dtype=float)
         self._first = (theta0.copy(), start)  # output error's first call is at theta0: flown once (deterministic)
         self.phi = np.empty(start.shape + (len(self.freed),))  # (N, ny, n_freed)
-        for k, s in enumerate(self.freed):
-            y = pending[k + 1].result() if executor is not None else pending[k + 1](theta0)
-            pending[k + 1] = None
+        for k, (s, y) in enumerate(zip(self.freed, flown)):
             self.phi[:, :, k] = (np.asarray(y, dtype=float) - start) / STATE_STEPS[s]
         self.scale = 1.0 / np.sqrt(np.maximum(np.var(self.measured - start, axis=0), 1e-300))  # per channel
         self.blocks = segment_bounds(len(self.measured), per_segment)
@@ -111,7 +119,7 @@ class SegmentStates:
         return np.einsum("jkl,jl->jk", self._inverse, right)
 
     def __call__(self, theta):
-        first = getattr(self, "_first", None)
+        first = self._first
         if first is not None and np.array_equal(np.asarray(theta, dtype=float), first[0]):
             outputs = first[1].copy()
         else:
