@@ -26,12 +26,8 @@ KINDS = sorted(ARES_FAMILY) + ["cl_beta+yaw_damping"]  # every kind, and one two
 FRAME_S = 0.01  # the ARES scripts fly at 100 Hz
 # Known misses at the default seed, measured on the merged code (see test_diagnose_family.KNOWN_MISSES)
 KNOWN_MISSES = {
-    # measured on main with output error fitting every segment's initial state (the ARES Cm-alpha miss,
-    # -0.0557 +- 0.0012 for -0.0513 drawn, is gone: -0.0514 +- 0.0004)
-    "cl_beta+yaw_damping": "Cn:rhat -0.930 +- 0.12 named (-0.819 drawn), Cl:beta (+0.0084 drawn) not: its replay "
-                           "likelihood ratio after Cn:rhat, at its equation-error value +0.0113, is 4.4 (p = 0.036; "
-                           "at its best scale, 0.55 of that value, 14.6, but a free scale named false causes on "
-                           "EFTV null records: see selection)",
+    # none at the default seed since the selection's replay test fits every segment's initial state (before,
+    # the Cl:beta of cl_beta+yaw_damping, +0.0084 drawn, was not confirmed beside Cn:rhat: LR 4.4, p = 0.036)
 }
 
 

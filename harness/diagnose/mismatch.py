@@ -16,7 +16,8 @@ is decided by two tests, each at half the stated level (Bonferroni,
 replay floor test above (Holm over the channels), or the equation-error screen of the candidate causes
 (:func:`harness.diagnose.hypotheses.propose`, each candidate's parameter against zero on
 coloured-residual bounds, Holm over the candidates) *confirmed by the replay*: some screened candidate's
-likelihood ratio on the replayed outputs passes at the level in the first selection step
+likelihood ratio on the replayed outputs (every segment's initial state fitted) passes at the level in the
+first selection step
 (:func:`combine`, then :func:`confirm`). The second path needs both tests to reject, so its
 false-alarm rate is at most the screen's (half the level) even where equation error is biased on
 records of the nominal model: a bias of the coefficients alone is not called a mismatch.

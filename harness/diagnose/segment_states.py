@@ -62,6 +62,8 @@ class SegmentStates:
         Samples per segment (as the simulation flies them).
     executor : concurrent.futures.Executor, optional
         Flies the perturbed replays in parallel.
+    start : ndarray (N, ny), optional
+        The replay at ``theta0`` when already at hand (deterministic: not flown again).
 
     Attributes
     ----------
@@ -73,7 +75,7 @@ class SegmentStates:
         The segments' sample ranges.
     """
 
-    def __init__(self, simulate, measured, theta0, per_segment, executor=None):
+    def __init__(self, simulate, measured, theta0, per_segment, executor=None, start=None):
         self.simulate = simulate
         self.names = list(getattr(simulate, "names", []))
         self.measured = np.asarray(measured, dtype=float)
@@ -86,8 +88,8 @@ class SegmentStates:
             frame[s] = frame[s] + STATE_STEPS[s]
             moved.append(simulate.with_states(frame))
         # each perturbed replay is taken into Phi and let go (a 30-minute record's nine replays are 57 MB)
-        flown = _fly_each([simulate] + moved, theta0, executor)
-        start = np.asarray(next(flown), dtype=float)
+        flown = _fly_each(([] if start is not None else [simulate]) + moved, theta0, executor)
+        start = np.asarray(next(flown) if start is None else start, dtype=float)
         self._first = (theta0.copy(), start)  # output error's first call is at theta0: flown once (deterministic)
         self.phi = np.empty(start.shape + (len(self.freed),))  # (N, ny, n_freed)
         for k, (s, y) in enumerate(zip(self.freed, flown)):
@@ -118,12 +120,16 @@ class SegmentStates:
         right = np.add.reduceat(np.einsum("iak,ia->ik", self.phi, residual), self._firsts, axis=0)
         return np.einsum("jkl,jl->jk", self._inverse, right)
 
-    def __call__(self, theta):
-        first = self._first
-        if first is not None and np.array_equal(np.asarray(theta, dtype=float), first[0]):
-            outputs = first[1].copy()
-        else:
-            outputs = np.asarray(self.simulate(theta), dtype=float)
+    def fitted(self, outputs):
+        """``outputs`` (N, ny) of a replay of the same segments with each segment's initial state fitted
+        (the linearisation at the start values: any replay close to them)."""
+        outputs = np.asarray(outputs, dtype=float)
         corrections = self.initial_state_corrections(outputs)
         lengths = [b - a for a, b in self.blocks]
         return outputs + np.einsum("iak,ik->ia", self.phi, np.repeat(corrections, lengths, axis=0))
+
+    def __call__(self, theta):
+        first = self._first
+        if first is not None and np.array_equal(np.asarray(theta, dtype=float), first[0]):
+            return self.fitted(first[1])
+        return self.fitted(self.simulate(theta))

@@ -12,26 +12,37 @@ the causes already chosen leave (a weaker cause hides behind a stronger one).
 
 *Confirmation* is the replay: every screened candidate is added to the causes already chosen, all
 their parameters are fitted together to the equation-error residual, and the extended model is
-replayed against the estimation record. Its likelihood-ratio statistic against the current model on
-the replayed outputs of every channel (per channel an unknown noise variance on the effective sample
-size of the current residual; a channel the candidate does not change adds nothing) must pass
-chi-squared at the test level, Holm over the step's candidates. A cause is thus named only when
-both the coefficients (equation error) and the responses (the replay) show it, each at the level: a
-bias of one evidence path alone does not name a cause. (Measured: with the replay only required to
-be no worse, the lateral equation-error bias of the EFTV named a cause on 3 of 6 null records.) The
-replay's own residual is not noise alone: every segment restarts from noisy measured states, and a
-parameter that changes how a segment starts, such as an air-data scale factor, can fit part of that
-spread; sensor causes are therefore also checked against the flight-path reconstruction (below).
-Among the candidates confirmed, the lowest BIC on the replay likelihood enters; within 2 BIC units,
-which the record cannot tell apart, a mechanism before a library term (``BIC_EQUIVALENT``). The
-likelihood ratio is evaluated at the equation-error estimate, not at the output-error optimum: it
-is smaller than the optimum's, so the test errs on the side of naming nothing. (Taken instead at the
-best point of the line from the current model to that estimate, it named a Cl-beta that the test at
-the estimate misses, ARES +0.0084 drawn beside a yaw-damping change, LR 14.6 against 4.4; but on the
-EFTV's null records it named Cn and Cl in abs(beta) on 5 of 50, seeds 90000-90099, against none: the
-replay of the nominal model starts every segment from noisy measured states, and a free scale lets a
-candidate fit that noise's response, which its equation-error value does not.) A candidate whose
-replay diverges is dropped with its reason.
+replayed against the estimation record. Every segment of a replay starts from the measured states,
+whose noise the surfaces answered in closed loop, so the transient that noise starts in each segment
+is in the replay's residual, and a candidate that changes how the segments start or answer can fit
+part of it. Both replays are therefore compared with every segment's initial state fitted
+(:class:`harness.diagnose.segment_states.SegmentStates`, linearised at the nominal model: one replay
+per freed state component, flown once per selection), as output error does. The likelihood-ratio
+statistic of the candidate against the current model on the fitted outputs (per channel an unknown
+noise variance on the effective sample size of the current residual; a channel the candidate does not
+change adds nothing) must pass chi-squared at the test level, Holm over the step's candidates. A cause
+is thus named only when both the coefficients (equation error) and the responses (the replay) show
+it, each at the level: a bias of one evidence path alone does not name a cause. (Measured: with the
+replay only required to be no worse, the lateral equation-error bias of the EFTV named a cause on 3
+of 6 null records. Without the initial states fitted, the replay confirmed a Cn-alpha and a 0.7 ms
+elevator delay, both equation-error biases of the ARES closed loop, on 2 of 50 ARES null records at
+seeds 90000-90099, and let 4 of 50 through as mismatched; with them, 0 and 1 of the same 50; over
+every candidate of the first 20 of those records at its equation-error value, 880 trials, the
+statistic passed the 1 % point of chi-squared(1) on 0.8 % of them, against 3.7 % without.) Sensor
+causes are also checked against the flight-path reconstruction (below). Among the candidates
+confirmed, the lowest BIC enters, on the replay as flown (initial states as measured): the state
+sensitivities are the nominal model's, and a damping candidate's own decay faster, so that with them
+fitted the initial states mimic part of a damping change (measured: an EFTV yaw damping of -4.30
+drawn, Cn:rhat at its equation-error value -2.41, likelihood ratio 609 as flown and 4.5 fitted, 80 at
+half that value; the fitted test errs on the side of naming nothing, the ranking should not); within
+2 BIC units, which the record cannot tell apart, a mechanism before a library term
+(``BIC_EQUIVALENT``). The likelihood ratio is evaluated at the equation-error estimate, not at the
+output-error optimum: it is smaller than the optimum's, so the test errs on the side of naming
+nothing. (At the best point of the line from the current model to that estimate it is not a test at
+the level: over every candidate of 20 EFTV null records, seeds 90000-90039, it passed the 1 % point of
+chi-squared(1) on 12 % of the 900 trials, 6.6 % at the estimate; the EFTV replay residual carries the
+response to the surfaces' pick-off noise, which neither the floor nor the fitted initial states take
+out.) A candidate whose replay diverges is dropped with its reason.
 
 *Form* (lack of fit), a condition of entry, tested twice: in equation error (:func:`split_consistency`),
 the causes with the candidate are fitted apart where each sensitivity is small and where it is large;
@@ -62,7 +73,9 @@ from scipy import stats
 from harness.diagnose.check import kinematic_flow
 from harness.diagnose.hypotheses import MAX_LAG_S, NOISE_SHARE_MAX, dense, joint_fit, noise_correction, rescreen
 from harness.diagnose.significance import bic, effective_samples, holm, likelihood_ratio, wald_test
-from harness.diagnose.variant import replay_many
+from harness.diagnose.replay import segment_samples
+from harness.diagnose.segment_states import SegmentStates
+from harness.diagnose.variant import CausesReplay, replay_many
 from harness.ident.covariance import coloured_covariance
 from harness.ident.least_squares import ordinary_least_squares
 
@@ -88,8 +101,9 @@ class Selection:
     replayed : ndarray (N, ny)
         The replay of the nominal model extended by ``causes``.
     steps : list of dict
-        Per step and candidate: ``label``, ``lr``, ``p_value``, ``bic``, ``passed``, ``entered``,
-        ``split_p_value`` (the split-record test of the causes with it, when it passed).
+        Per step and candidate: ``label``, ``lr`` and ``p_value`` (initial states fitted), ``bic`` (the
+        replay as flown), ``passed``, ``entered``, ``split_p_value`` (the split-record test of the causes
+        with it, when it passed).
     split : dict
         The split-record consistency test of the chosen causes (:func:`split_consistency`).
     refused : list of dict
@@ -162,15 +176,20 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
     Selection
     """
     data = records.estimation
-    z = data[records.channels].to_numpy(float)  # every channel: one the candidate does not change adds nothing
+    z = data[records.channels].to_numpy(float)
     n = len(z)
     chosen, replayed, split = [], mismatch.replayed, None
     steps, dropped, refused = [], [], []
     pool = list(candidates.screened) if mismatch.significant else []
+    # every replay compared with each segment's initial state fitted (the nominal model's state sensitivities)
+    states = segment_states(records, checks, z, replayed) if pool else None
     while pool and len(chosen) < MAX_CAUSES:
         current = z - replayed
-        rss0 = np.sum(current**2, axis=0)
-        n_each = np.array([effective_samples(current[:, j]) for j in range(current.shape[1])])
+        fitted = states.fitted(replayed)
+        current_fitted = z - fitted
+        rss0 = np.sum(current_fitted**2, axis=0)
+        n_each = np.array([effective_samples(current_fitted[:, j]) for j in range(current.shape[1])])
+        n_flown = np.array([effective_samples(current[:, j]) for j in range(current.shape[1])])
         k0 = sum(h.k for h in chosen)
         pool = [h for h in pool if not _conflicts(h, chosen)]
         fits = []
@@ -188,10 +207,14 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
                 dropped.append({"label": h.key, "reason": "its replay gave non-finite outputs"})
                 pool.remove(h)
                 continue
-            rss1 = np.sum((z - y) ** 2, axis=0)
+            # the channels the candidate changes: the others' fitted initial states move with the joint fit only
+            changed = np.any(y != replayed, axis=0)
+            change = np.where(changed, states.fitted(y) - fitted, 0.0)
+            rss1 = np.sum((current_fitted - change) ** 2, axis=0)
             lr, p = likelihood_ratio(rss0, rss1, n_each, h.k)
+            # the ranking of those that pass: the replay as flown (see the module docstring)
             trials.append({"hypothesis": h, "values": values, "causes": causes, "replayed": y, "lr": lr,
-                           "p_value": p, "bic": bic(rss1, n_each, n, k0 + h.k)})
+                           "p_value": p, "bic": bic(np.sum((z - y) ** 2, axis=0), n_flown, n, k0 + h.k)})
         if not trials:
             break
         # equation error discovered the candidates (the screen); the replayed outputs must show each too: its
@@ -242,6 +265,14 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
         log(f"  refused {r['label']} at step {r['step']}: {r['why']}")
     values = joint_fit(chosen, candidates.evidence) if chosen else []
     return Selection(chosen, _causes(chosen, values), replayed, steps, dropped, level, split, refused)
+
+
+def segment_states(records, checks, measured, nominal):
+    """The initial-state fit of every selection replay segment, linearised at the nominal model
+    (:class:`harness.diagnose.segment_states.SegmentStates`; its first replay is ``nominal``, not flown again)."""
+    simulate = CausesReplay(records, [], records.estimation, checks.states_estimation)
+    return SegmentStates(simulate, measured, np.zeros(0), segment_samples(simulate.segment_s, records.rate_hz),
+                         start=nominal)
 
 
 def _entry_order(trials):
