@@ -79,6 +79,28 @@ def test_output_error_finds_the_parameters_from_wrong_initial_states():
     assert np.max(np.abs(plain.theta_ / theta - 1)) > 0.01  # the wrong states bias the plain fit
 
 
+def test_fitted_takes_out_the_initial_state_errors_of_any_replay_given():
+    """``fitted(outputs)`` of a replay from the wrong states is the record itself (a linear plant: the
+    corrections are the state errors exactly), and a start replay given in is not flown again."""
+    theta = np.array([1.5, 0.8])
+    u, z, wrong, _ = record(theta)
+    flights = []
+
+    class Counted(Plant):
+        def __call__(self, t):
+            flights.append(self.states is wrong.states)
+            return super().__call__(t)
+
+        def with_states(self, states):
+            return Counted(self.u, states)
+
+    start = wrong(theta)
+    fitted = SegmentStates(Counted(u, wrong.states), z, theta, PER_SEGMENT, start=start)
+    assert flights == [False] * len(fitted.freed)  # the perturbed replays only
+    np.testing.assert_allclose(fitted.fitted(start), z, atol=1e-6)
+    np.testing.assert_allclose(fitted(theta), z, atol=1e-6)
+
+
 class Gain:
     """A static gain ``y = b u`` driven by a record's measured ``aileron_rad``."""
 
