@@ -40,9 +40,9 @@ half that value; the fitted test errs on the side of naming nothing, the ranking
 output-error optimum: it is smaller than the optimum's, so the test errs on the side of naming
 nothing. (At the best point of the line from the current model to that estimate it is not a test at
 the level: over every candidate of 20 EFTV null records, seeds 90000-90039, it passed the 1 % point of
-chi-squared(1) on 12 % of the 900 trials, 6.6 % at the estimate; the EFTV replay residual carries the
-response to the surfaces' pick-off noise, which neither the floor nor the fitted initial states take
-out.) A candidate whose replay diverges is dropped with its reason.
+chi-squared(1) on 12 % of the 900 trials, 6.6 % at the estimate, so that even there the EFTV's
+replay test is not at its level: likely the response to the surfaces' pick-off noise, which the
+fitted initial states do not take out, not measured apart; ``benchmarks/replay_test_null.py``.) A candidate whose replay diverges is dropped with its reason.
 
 *Form* (lack of fit), a condition of entry, tested twice: in equation error (:func:`split_consistency`),
 the causes with the candidate are fitted apart where each sensitivity is small and where it is large;
