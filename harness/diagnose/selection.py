@@ -17,7 +17,13 @@ whose noise the surfaces answered in closed loop, so the transient that noise st
 is in the replay's residual, and a candidate that changes how the segments start or answer can fit
 part of it. Both replays are therefore compared with every segment's initial state fitted
 (:class:`harness.diagnose.segment_states.SegmentStates`, linearised at the nominal model: one replay
-per freed state component, flown once per selection), as output error does. The likelihood-ratio
+per freed state component, flown once per selection), as output error does; a candidate that the
+replay as flown shows at the level and the fitted one does not is tested again with its own state
+sensitivities (those of the model extended by it, one more replay per state component: a damping
+candidate's transients decay faster than the nominal model's, and with the nominal's sensitivities
+the fitted initial states mimic part of a damping change; measured: an EFTV yaw damping of -4.30
+drawn, Cn:rhat at its equation-error value -2.41, likelihood ratio 609 as flown, 4.5 with the
+nominal's sensitivities and 273 with its own). The likelihood-ratio
 statistic of the candidate against the current model on the fitted outputs (per channel an unknown
 noise variance on the effective sample size of the current residual; a channel the candidate does not
 change adds nothing) must pass chi-squared at the test level, Holm over the step's candidates. A cause
@@ -30,11 +36,9 @@ seeds 90000-90099, and let 4 of 50 through as mismatched; with them, 0 and 1 of 
 every candidate of the first 20 of those records at its equation-error value, 880 trials, the
 statistic passed the 1 % point of chi-squared(1) on 0.8 % of them, against 3.7 % without.) Sensor
 causes are also checked against the flight-path reconstruction (below). Among the candidates
-confirmed, the lowest BIC enters, on the replay as flown (initial states as measured): the state
-sensitivities are the nominal model's, and a damping candidate's own decay faster, so that with them
-fitted the initial states mimic part of a damping change (measured: an EFTV yaw damping of -4.30
-drawn, Cn:rhat at its equation-error value -2.41, likelihood ratio 609 as flown and 4.5 fitted, 80 at
-half that value; the fitted test errs on the side of naming nothing, the ranking should not); within
+confirmed, the lowest BIC enters, on the replay as flown (initial states as measured: the fitted
+statistics of the candidates that were not tested again carry the nominal model's state sensitivities,
+which err on the side of naming nothing, and the ranking should not); within
 2 BIC units, which the record cannot tell apart, a mechanism before a library term
 (``BIC_EQUIVALENT``). The likelihood ratio is evaluated at the equation-error estimate, not at the
 output-error optimum: it is smaller than the optimum's, so the test errs on the side of naming
@@ -42,7 +46,8 @@ nothing. (At the best point of the line from the current model to that estimate 
 the level: over every candidate of 20 EFTV null records, seeds 90000-90039, it passed the 1 % point of
 chi-squared(1) on 12 % of the 900 trials, 6.6 % at the estimate, so that even there the EFTV's
 replay test is not at its level: likely the response to the surfaces' pick-off noise, which the
-fitted initial states do not take out, not measured apart; ``benchmarks/replay_test_null.py``.) A candidate whose replay diverges is dropped with its reason.
+fitted initial states do not take out, not measured apart; ``benchmarks/replay_test_null.py``.) A
+candidate whose replay diverges is dropped with its reason.
 
 *Form* (lack of fit), a condition of entry, tested twice: in equation error (:func:`split_consistency`),
 the causes with the candidate are fitted apart where each sensitivity is small and where it is large;
@@ -212,9 +217,17 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
             change = np.where(changed, states.fitted(y) - fitted, 0.0)
             rss1 = np.sum((current_fitted - change) ** 2, axis=0)
             lr, p = likelihood_ratio(rss0, rss1, n_each, h.k)
+            rss_flown = np.sum((z - y) ** 2, axis=0)
+            shown_as_flown = likelihood_ratio(np.sum(current**2, axis=0), rss_flown, n_flown, h.k)[1] < level.alpha
+            if p >= level.alpha and shown_as_flown:
+                # shown as flown, not with the nominal model's state sensitivities: its own (a damping
+                # candidate's decay faster; see the module docstring)
+                own = _own_states(records, checks, z, causes, y)
+                rss1 = np.where(changed, np.sum((z - own.fitted(y)) ** 2, axis=0), rss0)
+                lr, p = likelihood_ratio(rss0, rss1, n_each, h.k)
             # the ranking of those that pass: the replay as flown (see the module docstring)
             trials.append({"hypothesis": h, "values": values, "causes": causes, "replayed": y, "lr": lr,
-                           "p_value": p, "bic": bic(np.sum((z - y) ** 2, axis=0), n_flown, n, k0 + h.k)})
+                           "p_value": p, "bic": bic(rss_flown, n_flown, n, k0 + h.k)})
         if not trials:
             break
         # equation error discovered the candidates (the screen); the replayed outputs must show each too: its
@@ -273,6 +286,15 @@ def segment_states(records, checks, measured, nominal):
     simulate = CausesReplay(records, [], records.estimation, checks.states_estimation)
     return SegmentStates(simulate, measured, np.zeros(0), segment_samples(simulate.segment_s, records.rate_hz),
                          start=nominal)
+
+
+def _own_states(records, checks, measured, causes, flown):
+    """The initial-state fit of the selection's segments linearised at the model extended by ``causes``
+    (``flown``: its replay, not flown again)."""
+    simulate = CausesReplay(records, causes, records.estimation, checks.states_estimation)
+    theta = np.array([v for c in causes for v in c.values.values()], dtype=float)
+    return SegmentStates(simulate, measured, theta, segment_samples(simulate.segment_s, records.rate_hz),
+                         start=flown)
 
 
 def _entry_order(trials):
