@@ -222,7 +222,7 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
             if p >= level.alpha and shown_as_flown:
                 # shown as flown, not with the nominal model's state sensitivities: its own (a damping
                 # candidate's decay faster; see the module docstring)
-                own = _own_states(records, checks, z, causes, y)
+                own = segment_states(records, checks, z, y, causes)
                 rss1 = np.where(changed, np.sum((z - own.fitted(y)) ** 2, axis=0), rss0)
                 lr, p = likelihood_ratio(rss0, rss1, n_each, h.k)
             # the ranking of those that pass: the replay as flown (see the module docstring)
@@ -280,18 +280,11 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
     return Selection(chosen, _causes(chosen, values), replayed, steps, dropped, level, split, refused)
 
 
-def segment_states(records, checks, measured, nominal):
-    """The initial-state fit of every selection replay segment, linearised at the nominal model
-    (:class:`harness.diagnose.segment_states.SegmentStates`; its first replay is ``nominal``, not flown again)."""
-    simulate = CausesReplay(records, [], records.estimation, checks.states_estimation)
-    return SegmentStates(simulate, measured, np.zeros(0), segment_samples(simulate.segment_s, records.rate_hz),
-                         start=nominal)
-
-
-def _own_states(records, checks, measured, causes, flown):
-    """The initial-state fit of the selection's segments linearised at the model extended by ``causes``
-    (``flown``: its replay, not flown again)."""
-    simulate = CausesReplay(records, causes, records.estimation, checks.states_estimation)
+def segment_states(records, checks, measured, flown, causes=()):
+    """The initial-state fit of every selection replay segment, linearised at the nominal model extended by
+    ``causes`` (:class:`harness.diagnose.segment_states.SegmentStates`; its first replay is ``flown``, not
+    flown again)."""
+    simulate = CausesReplay(records, list(causes), records.estimation, checks.states_estimation)
     theta = np.array([v for c in causes for v in c.values.values()], dtype=float)
     return SegmentStates(simulate, measured, theta, segment_samples(simulate.segment_s, records.rate_hz),
                          start=flown)
