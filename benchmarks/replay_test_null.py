@@ -45,7 +45,7 @@ def trials_of_record(args):
     from harness.diagnose.hypotheses import joint_fit, propose
     from harness.diagnose.mismatch import replay_nominal
     from harness.diagnose.records import read_records
-    from harness.diagnose.selection import _causes, segment_states
+    from harness.diagnose.selection import _causes, fitted_rss, segment_states
     from harness.diagnose.significance import TestLevel, effective_samples, likelihood_ratio
     from harness.diagnose.variant import replay_many
     from harness.fly import fly_to_file
@@ -81,11 +81,9 @@ def trials_of_record(args):
         for h, y in zip(pool, replays):
             if isinstance(y, Exception) or not np.all(np.isfinite(y)):
                 continue
-            changed = np.any(y != mismatch.replayed, axis=0)
-            fitted_then = np.where(changed, z - states.fitted(y), fitted_now)
             lr_flown, _ = likelihood_ratio(np.sum(flown_now**2, axis=0), np.sum((z - y) ** 2, axis=0), n_flown, 1)
-            lr_fitted, _ = likelihood_ratio(np.sum(fitted_now**2, axis=0), np.sum(fitted_then**2, axis=0),
-                                            n_fitted, 1)
+            rss_now = np.sum(fitted_now**2, axis=0)
+            lr_fitted, _ = likelihood_ratio(rss_now, fitted_rss(states, z, mismatch.replayed, y, rss_now), n_fitted, 1)
             out.append((h.key, h in candidates.screened, lr_flown, lr_fitted))
         return out
 

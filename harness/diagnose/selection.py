@@ -190,10 +190,10 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
     states = segment_states(records, checks, z, replayed) if pool else None
     while pool and len(chosen) < MAX_CAUSES:
         current = z - replayed
-        fitted = states.fitted(replayed)
-        current_fitted = z - fitted
+        current_fitted = z - states.fitted(replayed)
         rss0 = np.sum(current_fitted**2, axis=0)
         n_each = np.array([effective_samples(current_fitted[:, j]) for j in range(current.shape[1])])
+        rss0_flown = np.sum(current**2, axis=0)
         n_flown = np.array([effective_samples(current[:, j]) for j in range(current.shape[1])])
         k0 = sum(h.k for h in chosen)
         pool = [h for h in pool if not _conflicts(h, chosen)]
@@ -212,19 +212,13 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
                 dropped.append({"label": h.key, "reason": "its replay gave non-finite outputs"})
                 pool.remove(h)
                 continue
-            # the channels the candidate changes: the others' fitted initial states move with the joint fit only
-            changed = np.any(y != replayed, axis=0)
-            change = np.where(changed, states.fitted(y) - fitted, 0.0)
-            rss1 = np.sum((current_fitted - change) ** 2, axis=0)
-            lr, p = likelihood_ratio(rss0, rss1, n_each, h.k)
+            lr, p = likelihood_ratio(rss0, fitted_rss(states, z, replayed, y, rss0), n_each, h.k)
             rss_flown = np.sum((z - y) ** 2, axis=0)
-            shown_as_flown = likelihood_ratio(np.sum(current**2, axis=0), rss_flown, n_flown, h.k)[1] < level.alpha
-            if p >= level.alpha and shown_as_flown:
+            if p >= level.alpha and likelihood_ratio(rss0_flown, rss_flown, n_flown, h.k)[1] < level.alpha:
                 # shown as flown, not with the nominal model's state sensitivities: its own (a damping
                 # candidate's decay faster; see the module docstring)
                 own = segment_states(records, checks, z, y, causes)
-                rss1 = np.where(changed, np.sum((z - own.fitted(y)) ** 2, axis=0), rss0)
-                lr, p = likelihood_ratio(rss0, rss1, n_each, h.k)
+                lr, p = likelihood_ratio(rss0, fitted_rss(own, z, replayed, y, rss0), n_each, h.k)
             # the ranking of those that pass: the replay as flown (see the module docstring)
             trials.append({"hypothesis": h, "values": values, "causes": causes, "replayed": y, "lr": lr,
                            "p_value": p, "bic": bic(rss_flown, n_flown, n, k0 + h.k)})
@@ -278,6 +272,14 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
         log(f"  refused {r['label']} at step {r['step']}: {r['why']}")
     values = joint_fit(chosen, candidates.evidence) if chosen else []
     return Selection(chosen, _causes(chosen, values), replayed, steps, dropped, level, split, refused)
+
+
+def fitted_rss(states, measured, current, candidate, rss_current):
+    """Residual sums of squares per channel of a candidate's replay with each segment's initial state fitted
+    (``states``: :func:`segment_states`); a channel the candidate does not change keeps ``rss_current``, the
+    current model's (its fitted initial states move with the joint fit only)."""
+    changed = np.any(candidate != current, axis=0)
+    return np.where(changed, np.sum((measured - states.fitted(candidate)) ** 2, axis=0), rss_current)
 
 
 def segment_states(records, checks, measured, flown, causes=()):
