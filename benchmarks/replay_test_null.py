@@ -8,8 +8,9 @@ Its likelihood-ratio statistic against the nominal model (:func:`harness.diagnos
 per channel an unknown variance on the effective sample size) is taken two ways:
 
 * **as flown**: the replays as they come, every segment starting from the measured state;
-* **fitted**: both replays with every segment's initial state fitted
-  (:func:`harness.diagnose.selection.segment_states`), the statistic the selection tests.
+* **fitted**: both replays with every segment's initial state fitted, the components of the axes the
+  candidate acts on (:func:`harness.diagnose.selection.segment_states`,
+  :func:`harness.diagnose.segment_states.freed_for`), the statistic the selection tests.
 
 At the output-error optimum the statistic of a one-parameter candidate is chi-squared(1) under the
 null, and at any other value it is smaller, so the fraction of trials above the 1 % point of
@@ -45,6 +46,7 @@ def trials_of_record(args):
     from harness.diagnose.hypotheses import joint_fit, propose
     from harness.diagnose.mismatch import replay_nominal
     from harness.diagnose.records import read_records
+    from harness.diagnose.segment_states import freed_for
     from harness.diagnose.selection import _causes, fitted_rss, segment_states
     from harness.diagnose.significance import TestLevel, effective_samples, likelihood_ratio
     from harness.diagnose.variant import replay_many
@@ -70,9 +72,8 @@ def trials_of_record(args):
         z = records.estimation[records.channels].to_numpy(float)
         states = segment_states(records, checks, z, mismatch.replayed)
         flown_now = z - mismatch.replayed
-        fitted_now = z - states.fitted(mismatch.replayed)
         n_flown = [effective_samples(flown_now[:, j]) for j in range(z.shape[1])]
-        n_fitted = [effective_samples(fitted_now[:, j]) for j in range(z.shape[1])]
+        current_of = {}  # as the selection: the states of the axes each candidate acts on
         pool = list(candidates.pool)
         values = [joint_fit([h], candidates.evidence) for h in pool]
         replays = replay_many(records, [_causes([h], v) for h, v in zip(pool, values)], records.estimation,
@@ -82,8 +83,14 @@ def trials_of_record(args):
             if isinstance(y, Exception) or not np.all(np.isfinite(y)):
                 continue
             lr_flown, _ = likelihood_ratio(np.sum(flown_now**2, axis=0), np.sum((z - y) ** 2, axis=0), n_flown, 1)
-            rss_now = np.sum(fitted_now**2, axis=0)
-            lr_fitted, _ = likelihood_ratio(rss_now, fitted_rss(states, z, mismatch.replayed, y, rss_now), n_fitted, 1)
+            freed = freed_for(h.coefficients)
+            if freed not in current_of:
+                view = states.with_freed(freed)
+                fitted_now = z - view.fitted(mismatch.replayed)
+                current_of[freed] = (view, np.sum(fitted_now**2, axis=0),
+                                     [effective_samples(c) for c in fitted_now.T])
+            view, rss_now, n_fitted = current_of[freed]
+            lr_fitted, _ = likelihood_ratio(rss_now, fitted_rss(view, z, mismatch.replayed, y, rss_now), n_fitted, 1)
             out.append((h.key, h in candidates.screened, lr_flown, lr_fitted))
         return out
 

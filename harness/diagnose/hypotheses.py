@@ -125,6 +125,14 @@ class Hypothesis:
         return dense(self.design)
 
     @property
+    def coefficients(self):
+        """Names of the coefficients the cause acts on: those whose sensitivity is not zero throughout."""
+        if isinstance(self.design, OneCoefficient):
+            return (COEFFICIENTS[self.design.column],)
+        acted = np.any(self.design != 0, axis=(0, 2))
+        return tuple(c for c, a in zip(COEFFICIENTS, acted) if a)
+
+    @property
     def params(self):
         return list(self.cause.values)
 

@@ -5,8 +5,8 @@ is replayed against the estimation record; the parameters start at the selection
 equation-error estimate; the initial state of every segment is fitted with them
 (:mod:`harness.diagnose.segment_states`: the measured states carry the sensors' noise, which in closed
 loop the surfaces answered, and output error biased the causes' parameters to explain the transients it
-starts); the standard errors are the Cramer-Rao bounds corrected for coloured
-residuals. The sensitivities are forward differences, corrected between evaluations by Broyden
+starts; the components of the axes the causes act on); the standard errors are the Cramer-Rao bounds
+corrected for coloured residuals. The sensitivities are forward differences, corrected between evaluations by Broyden
 updates (one replay per iteration), and the fit stops when the cost changes by less than
 :data:`TOL_COST` (relative), the FVSysID criterion, and both the last step and the Gauss-Newton step
 on sensitivities computed afresh at the end are below :data:`TOL_STD` of every parameter's bound (on
@@ -29,7 +29,7 @@ from harness.diagnose.mismatch import channel_table
 from harness.diagnose.significance import effective_samples, holm, likelihood_ratio
 from harness.diagnose.input_noise import input_noise_correction
 from harness.diagnose.replay import segment_samples
-from harness.diagnose.segment_states import SegmentStates
+from harness.diagnose.segment_states import SegmentStates, freed_for
 from harness.diagnose.variant import CausesReplay
 from harness.errors import HarnessError
 from harness.ident.output_error import OutputError
@@ -86,7 +86,7 @@ class Refinement:
         return [c for c, s in (self.after or {}).items() if s["significant"] and c not in self.acted]
 
 
-def _output_error(records, checks, causes, workers, executor=None, sensitivities=None, states=None):
+def _output_error(records, checks, causes, workers, executor=None, sensitivities=None, states=None, freed=None):
     """Output error on ``causes`` from their values; returns (refined causes, the fit).
 
     Forward-difference sensitivities, corrected by Broyden updates between evaluations, and the
@@ -94,7 +94,8 @@ def _output_error(records, checks, causes, workers, executor=None, sensitivities
     the parameters (:class:`harness.diagnose.segment_states.SegmentStates`). ``executor``: a pool already
     running (else one of ``workers`` processes is started and shut down here); ``sensitivities``: those
     at the start values when already at hand, and ``states`` the initial-state fit of a previous fit (a
-    refit from its optimum).
+    refit from its optimum); ``freed``: the state components fitted (default all;
+    :func:`harness.diagnose.segment_states.freed_for`).
     """
     replayed = CausesReplay(records, causes, records.estimation, checks.states_estimation, segment_s=OE_SEGMENT_S)
     theta0 = np.array([v for c in causes for v in c.values.values()], dtype=float)
@@ -105,7 +106,7 @@ def _output_error(records, checks, causes, workers, executor=None, sensitivities
         # every segment's initial state fitted with the causes (harness.diagnose.segment_states)
         if states is None:
             sim = SegmentStates(replayed, records.estimation[records.channels].to_numpy(dtype=float), theta0,
-                                segment_samples(OE_SEGMENT_S, records.rate_hz), executor)
+                                segment_samples(OE_SEGMENT_S, records.rate_hz), executor, freed=freed)
         else:
             sim = states.reused_for(replayed)
         oe = OutputError(sim, theta0, names=list(sim.names), executor=executor, max_iter=MAX_ITER, tol_cost=TOL_COST,
@@ -175,20 +176,22 @@ def acted_on(records, mismatch, replayed, level):
 def _refine(selection, records, checks, level, workers, log):
     causes = list(selection.causes)
     n_parameters = sum(len(c.values) for c in causes)
+    # the initial states of the axes the causes act on (harness.diagnose.segment_states)
+    freed = freed_for({c for h in selection.chosen for c in h.coefficients})
     executor = ProcessPoolExecutor(workers) if workers and workers > 1 and n_parameters > 1 else None
     try:
-        return _refine_on(causes, records, checks, level, workers, log, executor)
+        return _refine_on(causes, records, checks, level, workers, log, executor, freed)
     finally:
         if executor is not None:
             executor.shutdown()
 
 
-def _refine_on(causes, records, checks, level, workers, log, executor):
+def _refine_on(causes, records, checks, level, workers, log, executor, freed=None):
     failures, dropped = [], []
     sensitivities = states = None
     for attempt in range(2):
         try:
-            refined, oe = _output_error(records, checks, causes, workers, executor, sensitivities, states)
+            refined, oe = _output_error(records, checks, causes, workers, executor, sensitivities, states, freed)
         except (HarnessError, ValueError) as error:  # a replay diverged, a variant not writable
             failures.append(f"output error failed ({error}); the equation-error estimates stand")
             log(failures[-1])

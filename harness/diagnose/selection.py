@@ -79,7 +79,7 @@ from harness.diagnose.check import kinematic_flow
 from harness.diagnose.hypotheses import MAX_LAG_S, NOISE_SHARE_MAX, dense, joint_fit, noise_correction, rescreen
 from harness.diagnose.significance import bic, effective_samples, holm, likelihood_ratio, wald_test
 from harness.diagnose.replay import segment_samples
-from harness.diagnose.segment_states import SegmentStates
+from harness.diagnose.segment_states import SegmentStates, freed_for
 from harness.diagnose.variant import CausesReplay, replay_many
 from harness.ident.covariance import coloured_covariance
 from harness.ident.least_squares import ordinary_least_squares
@@ -186,13 +186,11 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
     chosen, replayed, split = [], mismatch.replayed, None
     steps, dropped, refused = [], [], []
     pool = list(candidates.screened) if mismatch.significant else []
-    # every replay compared with each segment's initial state fitted (the nominal model's state sensitivities)
-    states = segment_states(records, checks, z, replayed) if pool else None
+    # every replay compared with each segment's initial state fitted: the components of the axes the
+    # candidate acts on (segment_states.freed_for), the nominal model's state sensitivities, each flown once
+    states = None
     while pool and len(chosen) < MAX_CAUSES:
         current = z - replayed
-        current_fitted = z - states.fitted(replayed)
-        rss0 = np.sum(current_fitted**2, axis=0)
-        n_each = np.array([effective_samples(current_fitted[:, j]) for j in range(current.shape[1])])
         rss0_flown = np.sum(current**2, axis=0)
         n_flown = np.array([effective_samples(current[:, j]) for j in range(current.shape[1])])
         k0 = sum(h.k for h in chosen)
@@ -202,6 +200,10 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
             values = joint_fit(chosen + [h], candidates.evidence)
             fits.append((h, values, _causes(chosen + [h], values)))
         flown = replay_many(records, [causes for _, _, causes in fits], data, checks.states_estimation)
+        needed = {s for h in pool for s in freed_for(h.coefficients)}
+        states = (segment_states(records, checks, z, mismatch.replayed, freed=needed) if states is None
+                  else states.with_freed(set(states.freed) | needed))
+        current_of = {}  # freed components -> (their fit, the current model's fitted RSS and effective samples)
         trials = []
         for (h, values, causes), y in zip(fits, flown):
             if isinstance(y, Exception):  # a replay diverged, a variant not writable
@@ -212,12 +214,19 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
                 dropped.append({"label": h.key, "reason": "its replay gave non-finite outputs"})
                 pool.remove(h)
                 continue
-            lr, p = likelihood_ratio(rss0, fitted_rss(states, z, replayed, y, rss0), n_each, h.k)
+            freed = freed_for(h.coefficients)
+            if freed not in current_of:
+                view = states.with_freed(freed)
+                current_fitted = z - view.fitted(replayed)
+                current_of[freed] = (view, np.sum(current_fitted**2, axis=0),
+                                     np.array([effective_samples(c) for c in current_fitted.T]))
+            view, rss0, n_each = current_of[freed]
+            lr, p = likelihood_ratio(rss0, fitted_rss(view, z, replayed, y, rss0), n_each, h.k)
             rss_flown = np.sum((z - y) ** 2, axis=0)
             if p >= level.alpha and likelihood_ratio(rss0_flown, rss_flown, n_flown, h.k)[1] < level.alpha:
                 # shown as flown, not with the nominal model's state sensitivities: its own (a damping
                 # candidate's decay faster; see the module docstring)
-                own = segment_states(records, checks, z, y, causes)
+                own = segment_states(records, checks, z, y, causes, freed=freed)
                 lr, p = likelihood_ratio(rss0, fitted_rss(own, z, replayed, y, rss0), n_each, h.k)
             # the ranking of those that pass: the replay as flown (see the module docstring)
             trials.append({"hypothesis": h, "values": values, "causes": causes, "replayed": y, "lr": lr,
@@ -282,14 +291,14 @@ def fitted_rss(states, measured, current, candidate, rss_current):
     return np.where(changed, np.sum((measured - states.fitted(candidate)) ** 2, axis=0), rss_current)
 
 
-def segment_states(records, checks, measured, flown, causes=()):
+def segment_states(records, checks, measured, flown, causes=(), freed=None):
     """The initial-state fit of every selection replay segment, linearised at the nominal model extended by
     ``causes`` (:class:`harness.diagnose.segment_states.SegmentStates`; its first replay is ``flown``, not
-    flown again)."""
+    flown again), of the state components ``freed`` (default all)."""
     simulate = CausesReplay(records, list(causes), records.estimation, checks.states_estimation)
     theta = np.array([v for c in causes for v in c.values.values()], dtype=float)
     return SegmentStates(simulate, measured, theta, segment_samples(simulate.segment_s, records.rate_hz),
-                         start=flown)
+                         start=flown, freed=freed)
 
 
 def _entry_order(trials):
