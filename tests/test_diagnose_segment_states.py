@@ -151,3 +151,52 @@ def test_input_noise_correction_takes_out_the_attenuation_of_a_noisy_input():
     correction = input_noise_correction(sim, fit.theta_, fit.std_, fit.fisher_, np.linalg.inv(fit.R_), records)
     assert correction.levels == {"aileron_rad": s_n}
     assert abs(fit.theta_[0] + correction.delta[0] - b * (1 - shrink**2)) < 0.02
+
+
+class TwoPlants:
+    """Two uncoupled first-order plants, state 1 from ``alpha_rad`` and state 2 from ``beta_rad``, outputs
+    (x1, x2); each flight counted in ``flights`` by the components its initial states were stepped in."""
+
+    names = ["a", "b"]
+
+    def __init__(self, u, states, flights, reference=None):
+        self.u, self.states, self.flights = u, states, flights
+        self.reference = states if reference is None else reference
+
+    def with_states(self, states):
+        return TwoPlants(self.u, states, self.flights, self.reference)
+
+    def __call__(self, theta):
+        moved = [c for c in self.states.columns if not self.states[c].equals(self.reference[c])]
+        self.flights.append(tuple(moved))
+        one = Plant(self.u, self.states[["alpha_rad"]])(theta)[:, 0]
+        two = Plant(-self.u, self.states[["beta_rad"]].rename(columns={"beta_rad": "alpha_rad"}))(theta)[:, 0]
+        return np.column_stack([one, two])
+
+
+def test_freeing_one_axis_corrects_its_states_only_and_flies_only_what_is_missing():
+    """Uncoupled plants: freeing ``alpha_rad`` alone makes output 1 the record (the corrections are its
+    state errors exactly) and leaves output 2 as flown from its wrong states; the same fit reached from
+    the full one or by adding ``beta_rad`` later equals one built so, and only the missing component is
+    flown."""
+    theta = np.array([1.5, 0.8])
+    n, rng = 400, np.random.default_rng(5)
+    u = np.sign(np.sin(np.arange(n) * DT_S * 2.1))
+    t = np.arange(n) * DT_S
+    truth = pd.DataFrame({"alpha_rad": 0.2 * np.sin(0.7 * t), "beta_rad": 0.1 * np.cos(0.4 * t)})
+    z = TwoPlants(u, truth, [])(theta)  # the record: each segment flown from the true initial states
+    wrong = truth + 0.05 * rng.normal(size=truth.shape)
+    flights = []
+    plant = TwoPlants(u, wrong, flights)
+    one = SegmentStates(plant, z, theta, PER_SEGMENT, freed=["alpha_rad"])
+    assert one.freed == ["alpha_rad"] and flights == [(), ("alpha_rad",)]
+    y = plant(theta)
+    np.testing.assert_allclose(one.fitted(y)[:, 0], z[:, 0], atol=1e-6)
+    np.testing.assert_array_equal(one.fitted(y)[:, 1], y[:, 1])
+    flights.clear()
+    both = one.with_freed(["alpha_rad", "beta_rad"])
+    assert flights == [("beta_rad",)]  # the missing component only
+    np.testing.assert_allclose(both.fitted(y), z, atol=1e-6)
+    full = SegmentStates(plant, z, theta, PER_SEGMENT)
+    np.testing.assert_allclose(full.with_freed(["alpha_rad"]).fitted(y), one.fitted(y), atol=1e-12)
+    np.testing.assert_allclose(full.fitted(y), both.fitted(y), atol=1e-12)

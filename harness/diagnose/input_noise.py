@@ -28,7 +28,7 @@ import numpy as np
 
 from harness.diagnose.replay import column_of
 
-__all__ = ["InputNoiseCorrection", "input_noise_levels", "input_noise_correction"]
+__all__ = ["InputNoiseCorrection", "input_noise_levels", "noisy_inputs", "input_noise_correction"]
 
 STEP_OF_BOUND = 0.5  # the difference step of grad P, in parameter bounds (P is smooth on that scale)
 
@@ -64,6 +64,16 @@ def input_noise_levels(records):
     return out
 
 
+def noisy_inputs(records, levels, seed=0):
+    """The estimation record with a fresh draw of white noise of ``levels`` (``{column: sigma}``) added to
+    those columns (the surfaces' measured positions)."""
+    rng = np.random.default_rng(seed)
+    noisy = records.estimation.copy()
+    for column, sigma in levels.items():
+        noisy[column] = noisy[column] + sigma * rng.normal(size=len(noisy))
+    return noisy
+
+
 def input_noise_correction(simulate, theta, std, fisher, weight, records, seed=0, executor=None, at_theta=None):
     """The first-order output-error bias from the surfaces' measurement noise (module docstring).
 
@@ -93,10 +103,7 @@ def input_noise_correction(simulate, theta, std, fisher, weight, records, seed=0
     if not levels:
         return None
     theta = np.asarray(theta, dtype=float)
-    rng = np.random.default_rng(seed)
-    noisy = records.estimation.copy()
-    for column, sigma in levels.items():
-        noisy[column] = noisy[column] + sigma * rng.normal(size=len(noisy))
+    noisy = noisy_inputs(records, levels, seed)
     clean_sim, noisy_sim = simulate, simulate.reused_for(simulate.simulate.with_data(noisy))
     steps = STEP_OF_BOUND * np.maximum(np.asarray(std, dtype=float), 1e-12)
     points = [theta] + [theta + h * np.eye(len(theta))[k] for k, h in enumerate(steps)]

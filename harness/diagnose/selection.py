@@ -17,7 +17,8 @@ whose noise the surfaces answered in closed loop, so the transient that noise st
 is in the replay's residual, and a candidate that changes how the segments start or answer can fit
 part of it. Both replays are therefore compared with every segment's initial state fitted
 (:class:`harness.diagnose.segment_states.SegmentStates`, linearised at the nominal model: one replay
-per freed state component, flown once per selection), as output error does; a candidate that the
+per freed state component, flown once per selection; the components of the axes the candidate acts
+on, :func:`harness.diagnose.segment_states.freed_for`), as output error does; a candidate that the
 replay as flown shows at the level and the fitted one does not is tested again with its own state
 sensitivities (those of the model extended by it, one more replay per state component: a damping
 candidate's transients decay faster than the nominal model's, and with the nominal's sensitivities
@@ -291,11 +292,11 @@ def fitted_rss(states, measured, current, candidate, rss_current):
     return np.where(changed, np.sum((measured - states.fitted(candidate)) ** 2, axis=0), rss_current)
 
 
-def segment_states(records, checks, measured, flown, causes=(), freed=None):
-    """The initial-state fit of every selection replay segment, linearised at the nominal model extended by
-    ``causes`` (:class:`harness.diagnose.segment_states.SegmentStates`; its first replay is ``flown``, not
-    flown again), of the state components ``freed`` (default all)."""
-    simulate = CausesReplay(records, list(causes), records.estimation, checks.states_estimation)
+def segment_states(records, checks, measured, flown, causes=(), freed=None, segment_s=5.0):
+    """The initial-state fit of every selection replay segment (``segment_s`` long), linearised at the
+    nominal model extended by ``causes`` (:class:`harness.diagnose.segment_states.SegmentStates`; its first
+    replay is ``flown``, not flown again), of the state components ``freed`` (default all)."""
+    simulate = CausesReplay(records, list(causes), records.estimation, checks.states_estimation, segment_s)
     theta = np.array([v for c in causes for v in c.values.values()], dtype=float)
     return SegmentStates(simulate, measured, theta, segment_samples(simulate.segment_s, records.rate_hz),
                          start=flown, freed=freed)

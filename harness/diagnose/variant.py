@@ -239,7 +239,7 @@ def _replay_set(job):
         return error
 
 
-def replay_many(records, cause_sets, data, states, executor=None):
+def replay_many(records, cause_sets, data, states, executor=None, segment_s=5.0):
     """Replay the nominal model extended by each set of causes (at their values), in order.
 
     Parameters
@@ -251,13 +251,15 @@ def replay_many(records, cause_sets, data, states, executor=None):
     executor : concurrent.futures.Executor, optional
         Where the replays run (``map``); default this process. Each process writes one variant
         holding every parametric term the sets ask for (in this process: before the first replay).
+    segment_s : float
+        Length of the replay segments [s] (:class:`CausesReplay`).
 
     Returns
     -------
     list
         Per set, the outputs ``(N, ny)`` or the error (HarnessError, ValueError) its replay raised.
     """
-    jobs = [(CausesReplay(records, causes, data, states), [v for c in causes for v in c.values.values()])
+    jobs = [(CausesReplay(records, causes, data, states, segment_s), [v for c in causes for v in c.values.values()])
             for causes in cause_sets]
     union = [c for causes in cause_sets for c in causes if c.kind in PARAMETRIC]
     if union and executor is None:
