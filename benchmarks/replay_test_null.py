@@ -26,12 +26,13 @@ chi-squared(1) under the null, and at any other value it is smaller, so the shar
 compared with the two-sided 1 % point of the normal. Printed: the shares and means over all trials and
 over the screened candidates (those the selection would test), and the candidates most often above.
 ``--segment-s`` replays segments of another length (output error flies 2 s), ``--noise-gain 0`` flies
-noise-free records (the documented levels stay, so the input-noise statistics are then meaningless).
+noise-free records and ``--property`` sets any property in the flights (a sensor's sigma: its noise
+off); the documented levels stay, so the input-noise statistics are then meaningless.
 
 Usage::
 
     python benchmarks/replay_test_null.py [--aircraft eftv ares] [--records 20] [--first-seed 90000]
-        [--segment-s 5] [--noise-gain 1] [--show 10]
+        [--segment-s 5] [--noise-gain 1] [--property NAME=VALUE ...] [--show 10]
 """
 
 import argparse
@@ -99,7 +100,7 @@ def change_test(residual, change, max_lag, noise_response=None):
 
 def trials_of_record(args):
     """Per candidate of one null record: its key, whether screened, and its statistics (dict)."""
-    aircraft, i, first, noise_gain, segment_s = args
+    aircraft, i, first, flight_properties, segment_s = args
     from harness.diagnose.variant import CausesReplay
     from harness.diagnose.checks import run_checks
     from harness.diagnose.evidence import gather_evidence
@@ -124,7 +125,7 @@ def trials_of_record(args):
                 shutil.copytree(REPO / folder, root / folder, dirs_exist_ok=True)
         scale_excitation(root, aircraft, scale)
         est, val = Path(scratch) / "est.csv", Path(scratch) / "val.csv"
-        properties = {"systems/sensors/noise-gain": noise_gain} if noise_gain != 1.0 else None
+        properties = flight_properties or None
         fly_to_file(root / estimation_script, est, root=root, seed=first + 2 * i, properties=properties)
         fly_to_file(root / validation_script, val, root=root, seed=first + 2 * i + 1, properties=properties)
         level = TestLevel(LEVEL).split(2)
@@ -165,8 +166,10 @@ def trials_of_record(args):
             lr_fitted, _ = likelihood_ratio(rss_now, rss_candidate, n_fitted, 1)
             now = view.fitted(nominal)
             change = view.fitted(y) - now
+            beta, std, z_change, _ = change_test(z - now, change, max_lag)
             trial = {"key": h.key, "screened": h in candidates.screened, "lr_flown": lr_flown,
-                     "lr_fitted": lr_fitted, "z": change_test(z - now, change, max_lag)[2]}
+                     "lr_fitted": lr_fitted, "z": z_change, "beta": beta, "std": std,
+                     "theta": float(h.theta[0]) if h.theta is not None else float("nan")}
             if noisy is not None and not isinstance(noisy[k], Exception) and not isinstance(noisy[-1], Exception):
                 n0 = view.fitted(noisy[-1]) - now
                 n1 = view.fitted(noisy[k]) - view.fitted(y)
@@ -190,17 +193,26 @@ def main(argv=None):
     parser.add_argument("--jobs", type=int, default=2, help="records run in parallel")
     parser.add_argument("--noise-gain", type=float, default=1.0,
                         help="systems/sensors/noise-gain of the flights (0: noise-free; the documented levels stay)")
+    parser.add_argument("--property", action="append", default=[], metavar="NAME=VALUE",
+                        help="a property set in the flights, e.g. systems/sensors/sigma/aileron_rad=0 (repeatable)")
     parser.add_argument("--segment-s", type=float, default=5.0,
                         help="replay segments [s] (the selection's: 5, those of the floor; output error's: 2)")
     parser.add_argument("--show", type=int, default=10, help="candidates listed by how often they pass the point")
     args = parser.parse_args(argv)
     if args.records < 1:
         parser.error(f"--records: expected a positive count, got {args.records}")
+    properties = {"systems/sensors/noise-gain": args.noise_gain} if args.noise_gain != 1.0 else {}
+    for item in args.property:
+        name, _, value = item.partition("=")
+        try:
+            properties[name] = float(value)
+        except ValueError:
+            parser.error(f"--property: expected NAME=VALUE with a number, got {item!r}")
     critical = float(stats.chi2.isf(LEVEL, 1))
     two_sided = float(stats.norm.isf(LEVEL / 2))  # the change test's point
     print(f"code: {code_version()}")
     for aircraft in args.aircraft:
-        jobs = [(aircraft, i, args.first_seed, args.noise_gain, args.segment_s) for i in range(args.records)]
+        jobs = [(aircraft, i, args.first_seed, properties, args.segment_s) for i in range(args.records)]
         with ProcessPoolExecutor(args.jobs) as executor:
             trials = [t for record in executor.map(trials_of_record, jobs) for t in record]
         print(f"\n{aircraft}: {args.records} null records, seeds {args.first_seed}-"
