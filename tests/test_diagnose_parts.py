@@ -38,6 +38,20 @@ def test_reconstruction_cuts_the_air_data_noise(repo_root, nominal_record, truth
     assert abs(np.mean((alpha - true_alpha)[inner])) < 1e-4
 
 
+def test_reconstruction_holds_at_the_record_ends(repo_root, nominal_record, truth):
+    """The first and last 2 s (where the segments of a replay start first and last) are reconstructed as
+    well as the interior, a quarter of the sensor's noise: with a few samples of odd extension the
+    zero-phase filter pinned the angle at the first sample to that sample's reading (measured on this
+    record: alpha 0.00147 rad RMS over the first 2 s)."""
+    gravity = model_gravity_mps2(StaticModel("eftv", repo_root), nominal_record["alt_m"])
+    alpha, beta = reconstruct_angles(nominal_record, 40.0, gravity)
+    t = nominal_record["time_s"] - 1.0 / 120.0
+    for name, reconstructed in (("alpha_rad", alpha), ("beta_rad", beta)):
+        error = reconstructed - np.interp(t, truth["time_s"], truth[name])
+        for end in (slice(0, 80), slice(-80, None)):
+            assert np.sqrt(np.mean(error[end] ** 2)) < 0.002 / 4, (name, end)  # sigma: systems/eftv_sensors.xml
+
+
 def test_consistency_finds_the_shipped_alpha_bias_and_nothing_on_a_nominal_record(repo_root, nominal_record):
     data, meta = read_record(repo_root / "data" / "eftv_hidden_effect" / "eftv_pid_mach135.csv")
     truth = json.loads((repo_root / "data" / "eftv_hidden_effect" / "TRUTH.json").read_text())["hidden_effect"]

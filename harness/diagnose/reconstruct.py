@@ -50,14 +50,23 @@ def model_gravity_mps2(model, altitude_m):
     return np.interp(altitude_m, points, gravity) if np.ptp(points) > 0 else np.full(altitude_m.shape, gravity[0])
 
 
-def _low_pass(values, rate_hz, cutoff_hz):
+def _low_pass(values, rate_hz, cutoff_hz, edge="odd"):
+    """Zero-phase second-order Butterworth low-pass. ``edge="even"``: the record mirrored at its ends over
+    one period of the cut-off (the default odd extension of a few samples pins the output at each end to
+    the end sample itself, noise included)."""
     sos = butter(2, cutoff_hz, fs=rate_hz, output="sos")
-    return sosfiltfilt(sos, values)
+    if edge == "odd":
+        return sosfiltfilt(sos, values)
+    return sosfiltfilt(sos, values, padtype="even", padlen=min(len(values) - 1, int(round(rate_hz / cutoff_hz))))
 
 
 def _complementary(measured, rate, rate_hz):
     integral = cumulative_trapezoid(rate, dx=1.0 / rate_hz, initial=0.0)
-    return integral + _low_pass(measured - integral, rate_hz, CROSSOVER_HZ)
+    # the air data's share, mirrored at the record's ends: with the default padding the reconstructed angle
+    # at the first sample was the first reading, its noise whole (measured: an EFTV null record's beta
+    # 0.0075 rad at t = 0 against 0.0043 a second later and 0 flown, beta noise 0.002 rad), and the replay's
+    # first segment started from it
+    return integral + _low_pass(measured - integral, rate_hz, CROSSOVER_HZ, edge="even")
 
 
 def reconstruct_angles(data, rate_hz, g_mps2):
