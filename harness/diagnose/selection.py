@@ -46,9 +46,13 @@ output-error optimum: it is smaller than the optimum's, so the test errs on the 
 nothing. (At the best point of the line from the current model to that estimate it is not a test at
 the level: over every candidate of 20 EFTV null records, seeds 90000-90039, it passed the 1 % point of
 chi-squared(1) on 12 % of the 900 trials, 6.6 % at the estimate, so that even there the EFTV's
-replay test is not at its level: likely the response to the surfaces' pick-off noise, which the
-fitted initial states do not take out, not measured apart; ``benchmarks/replay_test_null.py``.) A
-candidate whose replay diverges is dropped with its reason.
+replay test is not at its level. The cause is the surfaces' pick-off noise, which drives the replay:
+a Wald test at the linearised output-error optimum on coloured-residual bounds passes its 1 % point
+on 3.7 % of the ARES trials, whose surfaces are measured exactly, and on 26 % of the EFTV's,
+systematically (Cl:phat at median z +7.6 on all 20 records); with the pick-offs' noise off, one
+record's longitudinal candidates fell from z of about 4 to below 1; the first-order input-noise
+correction of output error takes out only part of it on these 5 s segments, 22 %;
+``benchmarks/replay_test_null.py``.) A candidate whose replay diverges is dropped with its reason.
 
 *Form* (lack of fit), a condition of entry, tested twice: in equation error (:func:`split_consistency`),
 the causes with the candidate are fitted apart where each sensitivity is small and where it is large;
