@@ -101,6 +101,7 @@ def change_test(residual, change, max_lag, noise_response=None):
 def trials_of_record(args):
     """Per candidate of one null record: its key, whether screened, and its statistics (dict)."""
     aircraft, i, first, flight_properties, segment_s = args
+    from harness.diagnose.replay import SEGMENT_S
     from harness.diagnose.variant import CausesReplay
     from harness.diagnose.checks import run_checks
     from harness.diagnose.evidence import gather_evidence
@@ -134,7 +135,7 @@ def trials_of_record(args):
         mismatch = replay_nominal(records, checks, level, 0)
         candidates = propose(gather_evidence(records, checks), records.surfaces, level)
         z = records.estimation[records.channels].to_numpy(float)
-        nominal = (mismatch.replayed if segment_s == 5.0 else
+        nominal = (mismatch.replayed if segment_s == SEGMENT_S else
                    CausesReplay(records, [], records.estimation, checks.states_estimation, segment_s).nominal())
         states = segment_states(records, checks, z, nominal, segment_s=segment_s)
         flown_now = z - nominal
@@ -229,14 +230,16 @@ def main(argv=None):
                 v = np.array([t[column] for t in chosen if column in t])
                 if v.size:
                     above = np.abs(v) > point if column.startswith("z") else v > point
-                    print(f"    {label:48s} share above {np.mean(above):.3f} (mean {np.mean(v):+.2f}, sd {np.std(v):.2f})")
+                    print(f"    {label:48s} share above {np.mean(above):.3f} "
+                          f"(mean {np.mean(v):+.2f}, sd {np.std(v):.2f})")
         # where the excess lies: the candidates most often above the point
         for column, label, point in statistics[1:]:
             by_key = {}
             for t in trials:
                 if column in t:
                     by_key.setdefault(t["key"], []).append(t[column])
-            share = {k: np.mean((np.abs(v) if column.startswith("z") else np.array(v)) > point) for k, v in by_key.items()}
+            share = {k: np.mean((np.abs(v) if column.startswith("z") else np.array(v)) > point)
+                     for k, v in by_key.items()}
             worst = sorted(by_key, key=lambda k: -share[k])[:args.show]
             print(f"  most often above, {label}: " + ", ".join(
                 f"{k} {share[k]:.2f} (median {np.median(by_key[k]):+.1f})" for k in worst if share[k] > 0))

@@ -83,7 +83,7 @@ from scipy import stats
 from harness.diagnose.check import kinematic_flow
 from harness.diagnose.hypotheses import MAX_LAG_S, NOISE_SHARE_MAX, dense, joint_fit, noise_correction, rescreen
 from harness.diagnose.significance import bic, effective_samples, holm, likelihood_ratio, wald_test
-from harness.diagnose.replay import segment_samples
+from harness.diagnose.replay import SEGMENT_S, segment_samples
 from harness.diagnose.segment_states import SegmentStates, freed_for
 from harness.diagnose.variant import CausesReplay, replay_many
 from harness.ident.covariance import coloured_covariance
@@ -296,7 +296,7 @@ def fitted_rss(states, measured, current, candidate, rss_current):
     return np.where(changed, np.sum((measured - states.fitted(candidate)) ** 2, axis=0), rss_current)
 
 
-def segment_states(records, checks, measured, flown, causes=(), freed=None, segment_s=5.0):
+def segment_states(records, checks, measured, flown, causes=(), freed=None, segment_s=SEGMENT_S):
     """The initial-state fit of every selection replay segment (``segment_s`` long), linearised at the
     nominal model extended by ``causes`` (:class:`harness.diagnose.segment_states.SegmentStates`; its first
     replay is ``flown``, not flown again), of the state components ``freed`` (default all)."""

@@ -28,7 +28,7 @@ import numpy as np
 
 from harness.diagnose.cause import Cause
 from harness.diagnose.extend import write_variant
-from harness.diagnose.replay import replay
+from harness.diagnose.replay import SEGMENT_S, replay
 from harness.errors import HarnessError
 from harness.static import StaticModel
 
@@ -151,7 +151,7 @@ class CausesReplay:
         Replay segment length [s].
     """
 
-    def __init__(self, records, causes, data, states, segment_s=5.0):
+    def __init__(self, records, causes, data, states, segment_s=SEGMENT_S):
         self.source_root = str(records.root)
         self.aircraft = records.aircraft
         self.templates = [Cause(c.kind, dict(c.values), control=c.control, channel=c.channel) for c in causes]
@@ -239,7 +239,7 @@ def _replay_set(job):
         return error
 
 
-def replay_many(records, cause_sets, data, states, executor=None, segment_s=5.0):
+def replay_many(records, cause_sets, data, states, executor=None, segment_s=SEGMENT_S):
     """Replay the nominal model extended by each set of causes (at their values), in order.
 
     Parameters
