@@ -48,11 +48,12 @@ the level: over every candidate of 20 EFTV null records, seeds 90000-90039, it p
 chi-squared(1) on 12 % of the 900 trials, 6.6 % at the estimate, so that even there the EFTV's
 replay test is not at its level. The cause is the surfaces' pick-off noise, which drives the replay:
 a Wald test at the linearised output-error optimum on coloured-residual bounds passes its 1 % point
-on 3.7 % of the ARES trials, whose surfaces are measured exactly, and on 26 % of the EFTV's,
+on 3.7 % of the ARES trials, whose surfaces are measured exactly, and on 27 % of the EFTV's,
 systematically (Cl:phat at median z +7.6 on all 20 records); with the pick-offs' noise off, one
 record's longitudinal candidates fell from z of about 4 to below 1; the first-order input-noise
-correction of output error takes out only part of it on these 5 s segments, 22 %;
-``benchmarks/replay_test_null.py``.) A candidate whose replay diverges is dropped with its reason.
+correction of output error takes out only part of it on these 5 s segments, 24 %;
+``benchmarks/replay_test_null.py``. Since the flight-path reconstruction's record ends were mended the
+likelihood ratio at the estimate passes on 7.8 % of the EFTV's trials, 0.7 % of the ARES's.) A candidate whose replay diverges is dropped with its reason.
 
 *Form* (lack of fit), a condition of entry, tested twice: in equation error (:func:`split_consistency`),
 the causes with the candidate are fitted apart where each sensitivity is small and where it is large;
