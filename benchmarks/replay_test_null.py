@@ -101,19 +101,17 @@ def change_test(residual, change, max_lag, noise_response=None):
 def trials_of_record(args):
     """Per candidate of one null record: its key, whether screened, and its statistics (dict)."""
     aircraft, i, first, flight_properties, segment_s = args
-    from harness.diagnose.replay import SEGMENT_S
-    from harness.diagnose.variant import CausesReplay
     from harness.diagnose.checks import run_checks
     from harness.diagnose.evidence import gather_evidence
-    from harness.diagnose.hypotheses import joint_fit, propose
+    from harness.diagnose.hypotheses import MAX_LAG_S, joint_fit, propose
+    from harness.diagnose.input_noise import input_noise_levels, noisy_inputs
     from harness.diagnose.mismatch import replay_nominal
     from harness.diagnose.records import read_records
+    from harness.diagnose.replay import SEGMENT_S
     from harness.diagnose.segment_states import freed_for
-    from harness.diagnose.selection import _causes, fitted_rss, segment_states
-    from harness.diagnose.hypotheses import MAX_LAG_S
-    from harness.diagnose.input_noise import input_noise_levels, noisy_inputs
+    from harness.diagnose.selection import FittedCurrent, _causes, fitted_rss, segment_states
     from harness.diagnose.significance import TestLevel, effective_samples, likelihood_ratio
-    from harness.diagnose.variant import replay_many
+    from harness.diagnose.variant import CausesReplay, replay_many
     from harness.fly import fly_to_file
     from harness.testing.truth import scale_excitation
 
@@ -140,32 +138,24 @@ def trials_of_record(args):
         states = segment_states(records, checks, z, nominal, segment_s=segment_s)
         flown_now = z - nominal
         n_flown = [effective_samples(flown_now[:, j]) for j in range(z.shape[1])]
-        current_of = {}  # as the selection: the states of the axes each candidate acts on
+        current_fit = FittedCurrent(states, z, nominal)  # as the selection: the states of each candidate's axes
         pool = list(candidates.pool)
-        values = [joint_fit([h], candidates.evidence) for h in pool]
-        replays = replay_many(records, [_causes([h], v) for h, v in zip(pool, values)], records.estimation,
-                              checks.states_estimation, segment_s=segment_s)
+        cause_sets = [_causes([h], joint_fit([h], candidates.evidence)) for h in pool]
+        replays = replay_many(records, cause_sets, records.estimation, checks.states_estimation, segment_s=segment_s)
         max_lag = records.samples(MAX_LAG_S)
         levels = input_noise_levels(records)
         noisy = None
         if levels:  # the replays again with one draw of the surfaces' documented noise added
-            noisy = replay_many(records, [_causes([h], v) for h, v in zip(pool, values)] + [[]],
-                                noisy_inputs(records, levels, 0), checks.states_estimation, segment_s=segment_s)
+            noisy = replay_many(records, cause_sets + [[]], noisy_inputs(records, levels, 0),
+                                checks.states_estimation, segment_s=segment_s)
         out = []
         for k, (h, y) in enumerate(zip(pool, replays)):
             if isinstance(y, Exception) or not np.all(np.isfinite(y)):
                 continue
             lr_flown, _ = likelihood_ratio(np.sum(flown_now**2, axis=0), np.sum((z - y) ** 2, axis=0), n_flown, 1)
-            freed = freed_for(h.coefficients)
-            if freed not in current_of:
-                view = states.with_freed(freed)
-                fitted_now = z - view.fitted(nominal)
-                current_of[freed] = (view, np.sum(fitted_now**2, axis=0),
-                                     [effective_samples(c) for c in fitted_now.T])
-            view, rss_now, n_fitted = current_of[freed]
+            view, now, rss_now, n_fitted = current_fit(freed_for(h.coefficients))
             rss_candidate = fitted_rss(view, z, nominal, y, rss_now)
             lr_fitted, _ = likelihood_ratio(rss_now, rss_candidate, n_fitted, 1)
-            now = view.fitted(nominal)
             change = view.fitted(y) - now
             beta, std, z_change, _ = change_test(z - now, change, max_lag)
             trial = {"key": h.key, "screened": h in candidates.screened, "lr_flown": lr_flown,

@@ -100,7 +100,6 @@ class SegmentStates:
         self.names = list(getattr(simulate, "names", []))
         self.measured = np.asarray(measured, dtype=float)
         self.theta0 = np.asarray(theta0, dtype=float)
-        self.per_segment = per_segment
         columns = simulate.states.columns
         self.freed = [s for s in STATE_STEPS if s in columns and (freed is None or s in freed)]
         flown = _fly_each(([] if start is not None else [simulate]) + self._moved(self.freed), self.theta0, executor)

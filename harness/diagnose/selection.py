@@ -53,7 +53,8 @@ systematically (Cl:phat at median z +7.6 on all 20 records); with the pick-offs'
 record's longitudinal candidates fell from z of about 4 to below 1; the first-order input-noise
 correction of output error takes out only part of it on these 5 s segments, 24 %;
 ``benchmarks/replay_test_null.py``. Since the flight-path reconstruction's record ends were mended the
-likelihood ratio at the estimate passes on 7.8 % of the EFTV's trials, 0.7 % of the ARES's.) A candidate whose replay diverges is dropped with its reason.
+likelihood ratio at the estimate passes on 7.8 % of the EFTV's trials, 0.7 % of the ARES's.) A
+candidate whose replay diverges is dropped with its reason.
 
 *Form* (lack of fit), a condition of entry, tested twice: in equation error (:func:`split_consistency`),
 the causes with the candidate are fitted apart where each sensitivity is small and where it is large;
@@ -90,7 +91,7 @@ from harness.diagnose.variant import CausesReplay, replay_many
 from harness.ident.covariance import coloured_covariance
 from harness.ident.least_squares import ordinary_least_squares
 
-__all__ = ["Selection", "select", "split_consistency", "MAX_CAUSES"]
+__all__ = ["Selection", "select", "split_consistency", "FittedCurrent", "fitted_rss", "segment_states", "MAX_CAUSES"]
 
 MAX_CAUSES = 4  # forward selection stops after this many causes (each step costs one replay per candidate)
 # BIC differences below 2 are "not worth more than a bare mention" (Kass and Raftery 1995, J. Am. Stat.
@@ -209,7 +210,7 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
         needed = {s for h in pool for s in freed_for(h.coefficients)}
         states = (segment_states(records, checks, z, mismatch.replayed, freed=needed) if states is None
                   else states.with_freed(set(states.freed) | needed))
-        current_of = {}  # freed components -> (their fit, the current model's fitted RSS and effective samples)
+        current_fit = FittedCurrent(states, z, replayed)
         trials = []
         for (h, values, causes), y in zip(fits, flown):
             if isinstance(y, Exception):  # a replay diverged, a variant not writable
@@ -221,12 +222,7 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
                 pool.remove(h)
                 continue
             freed = freed_for(h.coefficients)
-            if freed not in current_of:
-                view = states.with_freed(freed)
-                current_fitted = z - view.fitted(replayed)
-                current_of[freed] = (view, np.sum(current_fitted**2, axis=0),
-                                     np.array([effective_samples(c) for c in current_fitted.T]))
-            view, rss0, n_each = current_of[freed]
+            view, _, rss0, n_each = current_fit(freed)
             lr, p = likelihood_ratio(rss0, fitted_rss(view, z, replayed, y, rss0), n_each, h.k)
             rss_flown = np.sum((z - y) ** 2, axis=0)
             if p >= level.alpha and likelihood_ratio(rss0_flown, rss_flown, n_flown, h.k)[1] < level.alpha:
@@ -287,6 +283,26 @@ def select(candidates, mismatch, records, checks, level, log=lambda line: None):
         log(f"  refused {r['label']} at step {r['step']}: {r['why']}")
     values = joint_fit(chosen, candidates.evidence) if chosen else []
     return Selection(chosen, _causes(chosen, values), replayed, steps, dropped, level, split, refused)
+
+
+class FittedCurrent:
+    """The current model's replay ``current`` with each segment's initial state fitted, per set of freed
+    state components (``states``: :func:`segment_states`), each formed once: ``self(freed)`` is (the fit of
+    those components, the fitted outputs, their residual sum of squares and effective sample size per
+    channel)."""
+
+    def __init__(self, states, measured, current):
+        self.states, self.measured, self.current = states, measured, current
+        self._of = {}
+
+    def __call__(self, freed):
+        if freed not in self._of:
+            view = self.states.with_freed(freed)
+            outputs = view.fitted(self.current)
+            residual = self.measured - outputs
+            self._of[freed] = (view, outputs, np.sum(residual**2, axis=0),
+                               np.array([effective_samples(c) for c in residual.T]))
+        return self._of[freed]
 
 
 def fitted_rss(states, measured, current, candidate, rss_current):
